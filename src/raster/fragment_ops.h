@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: MIT
+// Stage 7, per-fragment operations on one 2x2 quad (GL 4.6 §17.3): depth test (early when the
+// program cannot change depth), fragment shading, depth write, blending, colour mask, write.
+// Scissor and the framebuffer bounds are applied before this, by the rasterizer's clip rect.
+#pragma once
+
+#include <cstdint>
+
+#include "raster/framebuffer.h"
+#include "raster/state.h"
+#include "shader/shader.h"
+
+namespace sgl {
+
+/// What fragment processing of one draw needs, resolved once per draw.
+struct FragmentContext {
+    const PipelineState* state = nullptr;
+    const Program* program = nullptr;
+    VaryingLayout layout;
+    Framebuffer* framebuffer = nullptr;
+    bool depthTest = false;   ///< state.depthTest and the framebuffer has depth
+    bool depthWrite = false;  ///< depthTest and state.depthWrite
+    bool writesDepth = false; ///< program->writesDepth()
+    bool blend = false;
+    bool colorWriteAll = true;
+    bool colorWriteAny = true;
+
+    static FragmentContext make(const PipelineState& s, const Program& p, Framebuffer& fb);
+};
+
+/// Runs the fragment stages for `quad`, whose inputs the rasterizer has filled in, with
+/// quad.mask the coverage and depth[i] the window depth of lane i including polygon offset.
+/// Returns the number of lanes written.
+int processQuad(const FragmentContext& ctx, FragmentQuad& quad, const double (&depth)[4]);
+
+/// Evaluates `a OP b` for the depth test.
+inline bool compare(CompareFunc f, uint32_t a, uint32_t b) {
+    switch (f) {
+        case CompareFunc::Never: return false;
+        case CompareFunc::Less: return a < b;
+        case CompareFunc::Equal: return a == b;
+        case CompareFunc::LessEqual: return a <= b;
+        case CompareFunc::Greater: return a > b;
+        case CompareFunc::NotEqual: return a != b;
+        case CompareFunc::GreaterEqual: return a >= b;
+        case CompareFunc::Always: return true;
+    }
+    return false;
+}
+
+/// Blends one RGBA fragment (`src`, floats in [0, 1]) over `dst` (RGBA8), GL 4.6 §17.3.6.
+void blendPixel(const BlendState& b, const vec4& src, uint8_t* dst, const bool (&mask)[4]);
+
+}  // namespace sgl

@@ -1,0 +1,108 @@
+// SPDX-License-Identifier: MIT
+#include "raster/framebuffer.h"
+
+#include <algorithm>
+#include <cstring>
+
+#include "raster/limits.h"
+#include "util/string_printf.h"
+
+namespace sgl {
+
+namespace {
+
+Status checkSize(int width, int height) {
+    if (width < 1 || height < 1 || width > MaxViewportDim || height > MaxViewportDim)
+        return Error(stringPrintf("framebuffer size %dx%d is outside 1..%d", width, height,
+                                  MaxViewportDim));
+    return Ok{};
+}
+
+}  // namespace
+
+Result<Framebuffer> Framebuffer::create(int width, int height, DepthFormat depth) {
+    if (Status s = checkSize(width, height); !s) return s.error();
+    Framebuffer fb;
+    fb.ownedColor_.assign(size_t(width) * size_t(height) * 4, 0);
+    fb.width_ = width;
+    fb.height_ = height;
+    fb.colorBase_ = fb.ownedColor_.data();
+    fb.rowBytes_ = ptrdiff_t(width) * 4;
+    fb.yUp_ = true;
+    fb.depthFormat_ = depth;
+    if (depth != DepthFormat::None) fb.depth_.assign(size_t(width) * size_t(height), 0);
+    if (depth == DepthFormat::D24S8) fb.stencil_.assign(size_t(width) * size_t(height), 0);
+    return fb;
+}
+
+Result<Framebuffer> Framebuffer::wrap(uint8_t* rgba, int width, int height, int rowBytes,
+                                      bool yUp, DepthFormat depth) {
+    if (Status s = checkSize(width, height); !s) return s.error();
+    if (!rgba) return Error("framebuffer colour memory is null");
+    if (rowBytes < width * 4)
+        return Error(stringPrintf("row of %d bytes is shorter than 4 * width = %d", rowBytes,
+                                  width * 4));
+    Result<Framebuffer> fb = create(1, 1, depth);
+    fb->ownedColor_.clear();
+    fb->ownedColor_.shrink_to_fit();
+    fb->width_ = width;
+    fb->height_ = height;
+    fb->colorBase_ = rgba;
+    fb->rowBytes_ = rowBytes;
+    fb->yUp_ = yUp;
+    if (depth != DepthFormat::None) fb->depth_.assign(size_t(width) * size_t(height), 0);
+    if (depth == DepthFormat::D24S8) fb->stencil_.assign(size_t(width) * size_t(height), 0);
+    return fb;
+}
+
+double Framebuffer::depth(int x, int y) const {
+    if (depthFormat_ == DepthFormat::None) return 0.0;
+    return keyToDepth(depthFormat_, depthKey(x, y));
+}
+
+Rect Framebuffer::clearRect(const Rect* scissor) const {
+    Rect r{0, 0, width_, height_};
+    if (!scissor) return r;
+    const int x0 = std::max(0, scissor->x), y0 = std::max(0, scissor->y);
+    const int x1 = std::min(width_, scissor->x + std::max(0, scissor->width));
+    const int y1 = std::min(height_, scissor->y + std::max(0, scissor->height));
+    return Rect{x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
+}
+
+void Framebuffer::clearColor(vec4 rgba, const Rect* scissor, const bool* mask) {
+    const uint8_t c[4] = {floatToUnorm8(rgba.x), floatToUnorm8(rgba.y), floatToUnorm8(rgba.z),
+                          floatToUnorm8(rgba.w)};
+    const bool all = !mask || (mask[0] && mask[1] && mask[2] && mask[3]);
+    const Rect r = clearRect(scissor);
+    uint32_t packed;
+    std::memcpy(&packed, c, 4);
+    for (int y = r.y; y < r.y + r.height; ++y) {
+        uint8_t* p = color(r.x, y);
+        if (all) {
+            for (int x = 0; x < r.width; ++x) std::memcpy(p + 4 * x, &packed, 4);
+        } else {
+            for (int x = 0; x < r.width; ++x)
+                for (int k = 0; k < 4; ++k)
+                    if (mask[k]) p[4 * x + k] = c[k];
+        }
+    }
+}
+
+void Framebuffer::clearDepth(double z, const Rect* scissor) {
+    if (depthFormat_ == DepthFormat::None) return;
+    const uint32_t key = depthToKey(depthFormat_, z);
+    const Rect r = clearRect(scissor);
+    for (int y = r.y; y < r.y + r.height; ++y) {
+        uint32_t* row = depth_.data() + size_t(y) * size_t(width_);
+        std::fill(row + r.x, row + r.x + r.width, key);
+    }
+}
+
+Image Framebuffer::readColor() const {
+    Image img(width_, height_);
+    for (int y = 0; y < height_; ++y)
+        std::memcpy(img.pixel(0, height_ - 1 - y), color(0, y), size_t(width_) * 4);
+    return img;
+}
+
+}  // namespace sgl

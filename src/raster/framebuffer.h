@@ -1,0 +1,80 @@
+// SPDX-License-Identifier: MIT
+// The render target: RGBA8 colour and an optional depth(+stencil) buffer, addressed in GL
+// window coordinates (row 0 is the bottom row). Colour may live in caller memory (the
+// OSMesa-style "render into my buffer" case) or be owned.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "math/vec.h"
+#include "raster/depth_format.h"
+#include "raster/state.h"
+#include "util/error.h"
+#include "util/image.h"
+
+namespace sgl {
+
+class Framebuffer {
+public:
+    /// An owned colour buffer of width x height (1..MaxViewportDim each) and a depth buffer.
+    static Result<Framebuffer> create(int width, int height, DepthFormat depth);
+    /// Colour in caller memory: `rgba` holds `height` rows of `rowBytes` bytes (>= 4 * width),
+    /// row 0 at the bottom when `yUp`, else at the top. The caller keeps it alive.
+    static Result<Framebuffer> wrap(uint8_t* rgba, int width, int height, int rowBytes, bool yUp,
+                                    DepthFormat depth);
+
+    Framebuffer(Framebuffer&&) noexcept = default;
+    Framebuffer& operator=(Framebuffer&&) noexcept = default;
+
+    int width() const { return width_; }
+    int height() const { return height_; }
+    DepthFormat depthFormat() const { return depthFormat_; }
+
+    /// Pointer to the RGBA8 pixel at window (x, y).
+    uint8_t* color(int x, int y) { return colorRow(y) + size_t(x) * 4; }
+    const uint8_t* color(int x, int y) const {
+        return const_cast<Framebuffer*>(this)->color(x, y);
+    }
+    uint8_t* colorRow(int y) {
+        const int row = yUp_ ? y : height_ - 1 - y;
+        return colorBase_ + ptrdiff_t(row) * rowBytes_;
+    }
+    /// Stored depth keys (depth_format.h), width * height, row 0 at the bottom.
+    uint32_t* depthKeys() { return depth_.data(); }
+    const uint32_t* depthKeys() const { return depth_.data(); }
+    uint32_t depthKey(int x, int y) const { return depth_[size_t(y) * size_t(width_) + size_t(x)]; }
+    /// Window depth at (x, y) in [0, 1]; 0 without a depth buffer.
+    double depth(int x, int y) const;
+
+    /// glClear of the colour buffer: within `scissor` if given, per-channel `mask`.
+    void clearColor(vec4 rgba, const Rect* scissor = nullptr, const bool* mask = nullptr);
+    /// glClear of the depth buffer with window depth `z` in [0, 1].
+    void clearDepth(double z, const Rect* scissor = nullptr);
+
+    /// The colour buffer as an image, top row first.
+    Image readColor() const;
+
+private:
+    Framebuffer() = default;
+    /// The clear rectangle: the whole buffer intersected with `scissor`.
+    Rect clearRect(const Rect* scissor) const;
+
+    int width_ = 0, height_ = 0;
+    DepthFormat depthFormat_ = DepthFormat::None;
+    std::vector<uint8_t> ownedColor_;
+    uint8_t* colorBase_ = nullptr;
+    ptrdiff_t rowBytes_ = 0;
+    bool yUp_ = true;
+    std::vector<uint32_t> depth_;
+    std::vector<uint8_t> stencil_;  ///< D24S8 only
+};
+
+/// float colour in [0, 1] to unorm8, rounding to nearest (GL 4.6 §2.3.5.1: round(c * 255)).
+inline uint8_t floatToUnorm8(float c) {
+    if (!(c > 0.0f)) return 0;  // also NaN
+    if (c >= 1.0f) return 255;
+    return uint8_t(c * 255.0f + 0.5f);
+}
+
+}  // namespace sgl

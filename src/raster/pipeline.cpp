@@ -1,0 +1,331 @@
+// SPDX-License-Identifier: MIT
+#include "raster/pipeline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+#include "raster/clipper.h"
+#include "raster/fragment_ops.h"
+#include "raster/limits.h"
+#include "raster/tile_rasterizer.h"
+#include "util/string_printf.h"
+
+namespace sgl {
+
+namespace {
+
+constexpr uint32_t InvalidSlot = std::numeric_limits<uint32_t>::max();
+/// Primitives set up before the bins are rasterized and the batch memory reused.
+constexpr size_t BatchPrimitives = 1 << 15;
+
+uint32_t readIndex(IndexType t, const void* p, size_t i) {
+    switch (t) {
+        case IndexType::UInt8: return static_cast<const uint8_t*>(p)[i];
+        case IndexType::UInt16: {
+            uint16_t v;
+            std::memcpy(&v, static_cast<const uint8_t*>(p) + 2 * i, 2);
+            return v;
+        }
+        case IndexType::UInt32: {
+            uint32_t v;
+            std::memcpy(&v, static_cast<const uint8_t*>(p) + 4 * i, 4);
+            return v;
+        }
+        case IndexType::None: return uint32_t(i);
+    }
+    return 0;
+}
+
+}  // namespace
+
+struct Renderer::Batch {
+    const PipelineState* state;
+    FragmentContext frag;
+    ClipPlanes planes;
+    WindowTransform window;
+    PixelRect clip;
+    int varyings;
+    bool deferAll;  ///< painter's mode: keep everything until the end of the draw
+};
+
+Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
+                                 const Program& program, const VertexAttribs& attribs,
+                                 const DrawCall& call) {
+    DrawStats stats;
+    const VaryingLayout layout = program.layout();
+    if (layout.count < 0 || layout.count > MaxVaryings)
+        return Error(stringPrintf("program declares %d varyings; at most %d are supported",
+                                  layout.count, MaxVaryings));
+    if (call.indexType != IndexType::None && !call.indices && call.count > 0)
+        return Error("indexed draw without an index array");
+    if (call.count == 0) return stats;
+
+    // The clip rectangle: framebuffer, viewport (the guard band lets primitives extend past
+    // it) and scissor.
+    Viewport vp = state.viewport;
+    vp.width = std::clamp(vp.width, 0, MaxViewportDim);
+    vp.height = std::clamp(vp.height, 0, MaxViewportDim);
+    vp.depthNear = std::clamp(vp.depthNear, 0.0f, 1.0f);
+    vp.depthFar = std::clamp(vp.depthFar, 0.0f, 1.0f);
+    if (vp.width == 0 || vp.height == 0) return stats;
+    PixelRect clip{0, 0, fb.width() - 1, fb.height() - 1};
+    clip = intersect(clip, PixelRect{vp.x, vp.y, vp.x + vp.width - 1, vp.y + vp.height - 1});
+    if (state.scissorTest)
+        clip = intersect(clip, PixelRect{state.scissor.x, state.scissor.y,
+                                         state.scissor.x + state.scissor.width - 1,
+                                         state.scissor.y + state.scissor.height - 1});
+    if (clip.empty()) return stats;
+
+    // Vertex processing: each element's slot in shaded_, InvalidSlot when out of range.
+    elements_.resize(call.count);
+    uint32_t unwritten = 0;
+    if (call.indexType == IndexType::None) {
+        const uint64_t end = uint64_t(call.first) + call.count;
+        const uint32_t valid =
+            uint32_t(std::min<uint64_t>(end, attribs.vertexCount) -
+                     std::min<uint64_t>(call.first, std::min<uint64_t>(end, attribs.vertexCount)));
+        unwritten = shadeVertexRange(program, attribs, call.first, valid, layout.count, shaded_);
+        for (uint32_t i = 0; i < call.count; ++i) elements_[i] = i < valid ? i : InvalidSlot;
+    } else {
+        std::vector<uint32_t> used;
+        used.reserve(call.count);
+        for (uint32_t i = 0; i < call.count; ++i) {
+            const uint32_t index = readIndex(call.indexType, call.indices, size_t(call.first) + i);
+            elements_[i] = index < attribs.vertexCount ? uint32_t(used.size()) : InvalidSlot;
+            if (index < attribs.vertexCount) used.push_back(index);
+        }
+        unwritten = shadeIndexedVertices(program, attribs, used, layout.count, shaded_);
+        for (uint32_t& e : elements_)
+            if (e != InvalidSlot) e = used[e];
+    }
+
+    // Primitive assembly: invalid slots are mapped to a vertex past the end and dropped below.
+    assemblePrimitives(call.topology, state.provokingVertex, elements_, primitives_);
+    stats.primitives = primitives_.size();
+
+    Batch b;
+    b.state = &state;
+    b.frag = FragmentContext::make(state, program, fb);
+    b.planes = ClipPlanes::forViewport(vp, state.clipDepth);
+    b.window = WindowTransform::from(vp, state.clipDepth);
+    b.clip = clip;
+    b.varyings = layout.count;
+    b.deferAll = state.painterSort;
+    binner_.resize(fb.width(), fb.height());
+    arena_.reset();
+    triangles_.clear();
+    lines_.clear();
+    points_.clear();
+
+    const int nv = verticesPerPrimitive(call.topology);
+    const float lineWidth = state.lineWidth;
+    for (const AssembledPrimitive& p : primitives_) {
+        bool ok = true;
+        for (int i = 0; i < nv; ++i)
+            ok = ok && p.v[i] != InvalidSlot && shaded_.valid[p.v[i]];
+        if (!ok) {
+            ++stats.invalid;
+            continue;
+        }
+        const float* v[3] = {shaded_.at(p.v[0]), nv > 1 ? shaded_.at(p.v[1]) : nullptr,
+                             nv > 2 ? shaded_.at(p.v[2]) : nullptr};
+        const float* pv = shaded_.at(p.provoking);
+        if (nv == 3) {
+            const float* const tri[3] = {v[0], v[1], v[2]};
+            emitTriangle(tri, pv, b, stats);
+        } else if (nv == 2) {
+            emitLine(v[0], v[1], pv, lineWidth, 0.0, true, b, stats);
+        } else {
+            emitPoint(v[0], 0.0, true, b, stats);
+        }
+        if (!b.deferAll && triangles_.size() + lines_.size() + points_.size() >= BatchPrimitives)
+            flush(b, stats);
+    }
+    flush(b, stats);
+
+    if (unwritten > 0)
+        return Error(stringPrintf("vertex shader left gl_Position unset or non-finite for %u "
+                                  "vertices; their primitives were dropped",
+                                  unwritten));
+    return stats;
+}
+
+void Renderer::emitTriangle(const float* const (&v)[3], const float* provoking, Batch& b,
+                            DrawStats& stats) {
+    const PipelineState& st = *b.state;
+    // Clip: trivially reject when all three are outside one plane, accept when none is out.
+    const uint32_t c0 = b.planes.outcode(v[0]), c1 = b.planes.outcode(v[1]),
+                   c2 = b.planes.outcode(v[2]);
+    if (c0 & c1 & c2) {
+        ++stats.clippedAway;
+        return;
+    }
+    ClippedPolygon poly;
+    if ((c0 | c1 | c2) == 0) {
+        poly.count = 3;
+        poly.v[0] = v[0];
+        poly.v[1] = v[1];
+        poly.v[2] = v[2];
+    } else {
+        clipTriangle(b.planes, v[0], v[1], v[2], c0 | c1 | c2, b.varyings, arena_, poly);
+        if (poly.count < 3) {
+            ++stats.clippedAway;
+            return;
+        }
+    }
+    WindowVertex w[MaxClippedVertices];
+    for (int i = 0; i < poly.count; ++i) w[i] = b.window.apply(poly.v[i]);
+
+    // Facing from the polygon's signed area in window coordinates (y up: CCW is positive),
+    // GL 4.6 §14.6.1 (14.8).
+    double area = 0.0;
+    for (int i = 0; i < poly.count; ++i) {
+        const int j = (i + 1) % poly.count;
+        area += w[i].x * w[j].y - w[j].x * w[i].y;
+    }
+    if (area == 0.0) {
+        ++stats.culled;
+        return;
+    }
+    const bool ccw = area > 0.0;
+    const bool front = (st.frontFace == FrontFace::CCW) == ccw;
+    if (st.cull == CullMode::FrontAndBack || (st.cull == CullMode::Front && front) ||
+        (st.cull == CullMode::Back && !front)) {
+        ++stats.culled;
+        return;
+    }
+    const PolygonMode mode = front ? st.polygonModeFront : st.polygonModeBack;
+    const bool offsetOn = (mode == PolygonMode::Fill && st.polygonOffset.fill) ||
+                          (mode == PolygonMode::Line && st.polygonOffset.line) ||
+                          (mode == PolygonMode::Point && st.polygonOffset.point);
+
+    if (mode == PolygonMode::Fill) {
+        // Fan-triangulate the clipped polygon.
+        for (int i = 1; i + 1 < poly.count; ++i) {
+            const WindowVertex tw[3] = {w[0], w[i], w[i + 1]};
+            const float* const tv[3] = {poly.v[0], poly.v[i], poly.v[i + 1]};
+            TriangleSetup t;
+            bool triCcw;
+            if (!setupTriangle(tw, tv, provoking, b.clip, t, triCcw)) continue;
+            t.frontFacing = front;
+            if (offsetOn)
+                t.depthOffset = polygonOffset(t, st.polygonOffset, b.frag.framebuffer->depthFormat());
+            triangles_.push_back(t);
+            order_.push_back(makeCommand(CommandKind::Triangle, uint32_t(triangles_.size() - 1)));
+        }
+        return;
+    }
+
+    // Line and point modes draw the original triangle's edges or vertices (edges made by
+    // clipping are not drawn), with the polygon's offset and facing.
+    double offset = 0.0;
+    if (offsetOn) {
+        const WindowVertex tw[3] = {w[0], w[1], w[2]};
+        const float* const tv[3] = {poly.v[0], poly.v[1], poly.v[2]};
+        TriangleSetup t;
+        bool triCcw;
+        const PixelRect everywhere{-(1 << 30), -(1 << 30), 1 << 30, 1 << 30};
+        if (setupTriangle(tw, tv, provoking, everywhere, t, triCcw))
+            offset = polygonOffset(t, st.polygonOffset, b.frag.framebuffer->depthFormat());
+    }
+    if (mode == PolygonMode::Line) {
+        for (int i = 0; i < 3; ++i)
+            emitLine(v[i], v[(i + 1) % 3], provoking, st.lineWidth, offset, front, b, stats);
+    } else {
+        for (int i = 0; i < 3; ++i) emitPoint(v[i], offset, front, b, stats);
+    }
+}
+
+void Renderer::emitLine(const float* a, const float* c, const float* provoking, float width,
+                        double depthOffset, bool frontFacing, Batch& b, DrawStats& stats) {
+    const float* e0;
+    const float* e1;
+    if (!clipLine(b.planes, a, c, b.varyings, arena_, e0, e1)) {
+        ++stats.clippedAway;
+        return;
+    }
+    const WindowVertex w[2] = {b.window.apply(e0), b.window.apply(e1)};
+    const float* const ends[2] = {e0, e1};
+    LineSetup l;
+    if (!setupLine(w, ends, provoking, width, b.clip, l)) return;
+    l.depthOffset = depthOffset;
+    l.frontFacing = frontFacing;
+    lines_.push_back(l);
+    order_.push_back(makeCommand(CommandKind::Line, uint32_t(lines_.size() - 1)));
+}
+
+void Renderer::emitPoint(const float* v, double depthOffset, bool frontFacing, Batch& b,
+                         DrawStats& stats) {
+    if (!pointInside(v, b.state->clipDepth)) {
+        ++stats.clippedAway;
+        return;
+    }
+    const float size =
+        b.state->programPointSize ? v[ShadedVertices::PointSizeOffset] : b.state->pointSize;
+    if (!(size > 0.0f)) return;  // includes NaN
+    PointSetup p;
+    if (!setupPoint(b.window.apply(v), v, size, b.clip, p)) return;
+    p.depthOffset = depthOffset;
+    p.frontFacing = frontFacing;
+    points_.push_back(p);
+    order_.push_back(makeCommand(CommandKind::Point, uint32_t(points_.size() - 1)));
+}
+
+void Renderer::flush(Batch& b, DrawStats& stats) {
+    if (b.state->painterSort) {
+        // Farthest first by mean window depth (the "depth" of a polygon in the painter's
+        // algorithm); a stable sort keeps submission order among equal depths.
+        auto key = [&](uint32_t c) {
+            const uint32_t i = commandIndex(c);
+            switch (commandKind(c)) {
+                case CommandKind::Triangle: {
+                    const TriangleSetup& t = triangles_[i];
+                    return (t.z[0] + t.z[1] + t.z[2]) / 3.0;
+                }
+                case CommandKind::Line: return (lines_[i].z[0] + lines_[i].z[1]) * 0.5;
+                case CommandKind::Point: return points_[i].z;
+            }
+            return 0.0;
+        };
+        std::stable_sort(order_.begin(), order_.end(),
+                         [&](uint32_t x, uint32_t y) { return key(x) > key(y); });
+    }
+    for (uint32_t c : order_) {
+        const uint32_t i = commandIndex(c);
+        switch (commandKind(c)) {
+            case CommandKind::Triangle: binner_.bin(c, triangles_[i].bounds); break;
+            case CommandKind::Line: binner_.bin(c, lines_[i].bounds); break;
+            case CommandKind::Point: binner_.bin(c, points_[i].bounds); break;
+        }
+    }
+    // Rasterize tile by tile: each tile replays its commands in order.
+    for (int ty = 0; ty < binner_.tilesY(); ++ty) {
+        for (int tx = 0; tx < binner_.tilesX(); ++tx) {
+            const PixelRect rect = binner_.tileRect(tx, ty);
+            for (uint32_t c : binner_.tile(tx, ty)) {
+                const uint32_t i = commandIndex(c);
+                switch (commandKind(c)) {
+                    case CommandKind::Triangle:
+                        stats.fragments += uint64_t(rasterizeTriangle(b.frag, triangles_[i], rect));
+                        break;
+                    case CommandKind::Line:
+                        stats.fragments += uint64_t(rasterizeLine(b.frag, lines_[i], rect));
+                        break;
+                    case CommandKind::Point:
+                        stats.fragments += uint64_t(rasterizePoint(b.frag, points_[i], rect));
+                        break;
+                }
+            }
+        }
+    }
+    binner_.clear();
+    order_.clear();
+    triangles_.clear();
+    lines_.clear();
+    points_.clear();
+    arena_.reset();
+}
+
+}  // namespace sgl

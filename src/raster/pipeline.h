@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: MIT
+// The draw entry point of raster/: vertex processing -> primitive assembly -> clipping ->
+// setup (divide, viewport, cull, polygon mode, offset) -> binning -> per-tile rasterization
+// -> fragment operations. Start reading here; docs/ARCHITECTURE.md maps each stage to its file.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "raster/binner.h"
+#include "raster/framebuffer.h"
+#include "raster/primitive_assembly.h"
+#include "raster/setup.h"
+#include "raster/state.h"
+#include "raster/vertex_processor.h"
+#include "shader/shader.h"
+#include "util/arena.h"
+#include "util/error.h"
+
+namespace sgl {
+
+/// One draw: `count` elements starting at element `first` of the vertex arrays
+/// (IndexType::None) or of the index array `indices`.
+struct DrawCall {
+    Topology topology = Topology::Triangles;
+    uint32_t first = 0;
+    uint32_t count = 0;
+    IndexType indexType = IndexType::None;
+    const void* indices = nullptr;
+};
+
+/// What a draw did, for tests and statistics.
+struct DrawStats {
+    uint64_t primitives = 0;     ///< assembled
+    uint64_t invalid = 0;        ///< dropped: an index out of range or a non-finite position
+    uint64_t culled = 0;         ///< by face culling or zero area
+    uint64_t clippedAway = 0;    ///< wholly outside the clip volume
+    uint64_t fragments = 0;      ///< written (passed every test)
+};
+
+class Renderer {
+public:
+    /// Draws into `fb`. Bad arguments (null indices, a program with too many varyings) give an
+    /// Error and draw nothing; primitives with out-of-range indices or without a finite
+    /// gl_Position are dropped and counted, and a program that never writes gl_Position
+    /// gives an Error after the rest of the draw is done.
+    Result<DrawStats> draw(Framebuffer& fb, const PipelineState& state, const Program& program,
+                           const VertexAttribs& attribs, const DrawCall& call);
+
+private:
+    struct Batch;
+    void emitTriangle(const float* const (&v)[3], const float* provoking, Batch& b,
+                      DrawStats& stats);
+    void emitLine(const float* a, const float* b, const float* provoking, float width,
+                  double depthOffset, bool frontFacing, Batch& batch, DrawStats& stats);
+    void emitPoint(const float* v, double depthOffset, bool frontFacing, Batch& batch,
+                   DrawStats& stats);
+    void flush(Batch& b, DrawStats& stats);
+
+    ShadedVertices shaded_;
+    std::vector<uint32_t> elements_;
+    std::vector<AssembledPrimitive> primitives_;
+    std::vector<TriangleSetup> triangles_;
+    std::vector<LineSetup> lines_;
+    std::vector<PointSetup> points_;
+    std::vector<uint32_t> order_;  ///< painter's mode: commands sorted before binning
+    Arena arena_;
+    Binner binner_;
+};
+
+}  // namespace sgl

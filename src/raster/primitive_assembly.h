@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: MIT
+// Stage 2, primitive assembly: turns a topology and a sequence of vertex slots into points,
+// lines and triangles, each with its provoking vertex (GL 4.6 §10.1, table 10.1/§13.4).
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "raster/state.h"
+
+namespace sgl {
+
+/// One assembled primitive: `vertexCount` (1, 2 or 3) slots into ShadedVertices, in the
+/// order that defines the winding, plus the slot whose flat varyings the primitive uses.
+struct AssembledPrimitive {
+    uint32_t v[3] = {0, 0, 0};
+    uint32_t provoking = 0;
+};
+
+/// Number of vertices per primitive of a topology (1, 2 or 3).
+int verticesPerPrimitive(Topology t);
+
+/// Assembles `slots` (one per element of the draw, in draw order) into primitives.
+/// Incomplete trailing primitives are ignored, as GL does.
+void assemblePrimitives(Topology topology, ProvokingVertex provoking,
+                        const std::vector<uint32_t>& slots, std::vector<AssembledPrimitive>& out);
+
+}  // namespace sgl

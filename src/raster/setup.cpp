@@ -1,0 +1,167 @@
+// SPDX-License-Identifier: MIT
+#include "raster/setup.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "raster/limits.h"
+
+namespace sgl {
+
+WindowTransform WindowTransform::from(const Viewport& vp, ClipDepth depth) {
+    WindowTransform t;
+    // GL 4.6 §13.8.1: xw = (px / 2) xd + ox with px = width, ox = x + width / 2.
+    t.scaleX = vp.width * 0.5;
+    t.offsetX = vp.x + vp.width * 0.5;
+    t.scaleY = vp.height * 0.5;
+    t.offsetY = vp.y + vp.height * 0.5;
+    const double n = vp.depthNear, f = vp.depthFar;
+    if (depth == ClipDepth::NegativeOneToOne) {
+        t.scaleZ = (f - n) * 0.5;  // zw = (f - n) / 2 * zd + (n + f) / 2
+        t.offsetZ = (n + f) * 0.5;
+    } else {
+        t.scaleZ = f - n;  // zw = (f - n) zd + n
+        t.offsetZ = n;
+    }
+    return t;
+}
+
+WindowVertex WindowTransform::apply(const float* clip) const {
+    const double invW = 1.0 / double(clip[3]);
+    return {double(clip[0]) * invW * scaleX + offsetX, double(clip[1]) * invW * scaleY + offsetY,
+            double(clip[2]) * invW * scaleZ + offsetZ, float(invW)};
+}
+
+PixelRect intersect(const PixelRect& a, const PixelRect& b) {
+    return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1),
+            std::min(a.y1, b.y1)};
+}
+
+namespace {
+
+int64_t snap(double v) { return std::llround(v * double(SubPixelScale)); }
+
+int64_t floorDiv(int64_t a, int64_t b) {
+    int64_t q = a / b;
+    if ((a % b != 0) && ((a < 0) != (b < 0))) --q;
+    return q;
+}
+
+PixelRect centresIn(int64_t xLo, int64_t xHi, int64_t yLo, int64_t yHi) {
+    // Pixel i has its centre at i * S + S/2: covered range is ceil((lo - S/2) / S) ..
+    // floor((hi - S/2) / S).
+    const int64_t h = SubPixelScale / 2;
+    PixelRect r;
+    r.x0 = int(-floorDiv(-(xLo - h), SubPixelScale));
+    r.x1 = int(floorDiv(xHi - h, SubPixelScale));
+    r.y0 = int(-floorDiv(-(yLo - h), SubPixelScale));
+    r.y1 = int(floorDiv(yHi - h, SubPixelScale));
+    return r;
+}
+
+}  // namespace
+
+bool edgeIncludesCentres(int64_t dx, int64_t dy) {
+    // Counter-clockwise in y-up window coordinates: the interior is to the left of each
+    // edge. A "left" edge runs downwards (dy < 0); a "top" edge is horizontal with the
+    // interior below it, so it runs towards -x. Those two kinds own their centres, which
+    // gives every centre on a shared edge to exactly one of the two triangles.
+    return dy < 0 || (dy == 0 && dx < 0);
+}
+
+bool setupTriangle(const WindowVertex (&w)[3], const float* const (&vertex)[3],
+                   const float* provoking, const PixelRect& clip, TriangleSetup& t, bool& ccw) {
+    int64_t X[3], Y[3];
+    for (int i = 0; i < 3; ++i) {
+        X[i] = snap(w[i].x);
+        Y[i] = snap(w[i].y);
+    }
+    // Twice the signed area; coordinates < 2^24 so the products fit in 49 bits.
+    int64_t area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
+    if (area2 == 0) return false;
+    ccw = area2 > 0;
+    int order[3] = {0, 1, 2};
+    if (!ccw) {
+        std::swap(order[1], order[2]);
+        area2 = -area2;
+    }
+    int64_t x[3], y[3];
+    for (int i = 0; i < 3; ++i) {
+        x[i] = X[order[i]];
+        y[i] = Y[order[i]];
+        t.z[i] = w[order[i]].z;
+        t.invW[i] = w[order[i]].invW;
+        t.vertex[i] = vertex[order[i]];
+    }
+    for (int i = 0; i < 3; ++i) {
+        const int j = (i + 1) % 3, k = (i + 2) % 3;  // edge i runs j -> k
+        t.a[i] = y[j] - y[k];
+        t.b[i] = x[k] - x[j];
+        t.c[i] = -(t.a[i] * x[j] + t.b[i] * y[j]);
+        t.bias[i] = edgeIncludesCentres(x[k] - x[j], y[k] - y[j]) ? 0 : -1;
+    }
+    t.area2 = area2;
+    t.invArea2 = 1.0 / double(area2);
+    const int64_t xLo = std::min({x[0], x[1], x[2]}), xHi = std::max({x[0], x[1], x[2]});
+    const int64_t yLo = std::min({y[0], y[1], y[2]}), yHi = std::max({y[0], y[1], y[2]});
+    t.bounds = intersect(centresIn(xLo, xHi, yLo, yHi), clip);
+    t.provoking = provoking;
+    t.depthOffset = 0.0;
+    t.frontFacing = true;
+    return !t.bounds.empty();
+}
+
+double polygonOffset(const TriangleSetup& t, const PolygonOffset& po, DepthFormat format) {
+    // The depth plane z = z0 + dzdx (x - x0) + dzdy (y - y0) in pixels, from the edge
+    // coefficients: a_i / area2 = d(lambda_i)/dPx, so dz/dx = sum z_i a_i / area2 * S.
+    double dzdx = 0.0, dzdy = 0.0;
+    for (int i = 0; i < 3; ++i) {
+        dzdx += t.z[i] * double(t.a[i]);
+        dzdy += t.z[i] * double(t.b[i]);
+    }
+    dzdx *= t.invArea2 * double(SubPixelScale);
+    dzdy *= t.invArea2 * double(SubPixelScale);
+    const double m = std::max(std::abs(dzdx), std::abs(dzdy));
+    const double maxZ = std::max({t.z[0], t.z[1], t.z[2]});
+    return double(po.factor) * m + double(po.units) * minResolvableDepth(format, maxZ);
+}
+
+bool setupLine(const WindowVertex (&w)[2], const float* const (&vertex)[2], const float* provoking,
+               float width, const PixelRect& clip, LineSetup& l) {
+    for (int i = 0; i < 2; ++i) {
+        l.x[i] = snap(w[i].x);
+        l.y[i] = snap(w[i].y);
+        l.z[i] = w[i].z;
+        l.invW[i] = w[i].invW;
+        l.vertex[i] = vertex[i];
+    }
+    if (l.x[0] == l.x[1] && l.y[0] == l.y[1]) return false;  // no direction: no fragments
+    l.width = std::clamp(width, 1.0f, MaxLineWidth);
+    l.provoking = provoking;
+    l.depthOffset = 0.0;
+    l.frontFacing = true;
+    const int64_t pad = int64_t(std::ceil(l.width * 0.5f + 1.0f)) * SubPixelScale;
+    l.bounds = intersect(centresIn(std::min(l.x[0], l.x[1]) - pad, std::max(l.x[0], l.x[1]) + pad,
+                                   std::min(l.y[0], l.y[1]) - pad, std::max(l.y[0], l.y[1]) + pad),
+                         clip);
+    return !l.bounds.empty();
+}
+
+bool setupPoint(const WindowVertex& w, const float* vertex, float size, const PixelRect& clip,
+                PointSetup& p) {
+    p.x = w.x;
+    p.y = w.y;
+    p.z = w.z;
+    p.invW = w.invW;
+    p.vertex = vertex;
+    p.size = std::clamp(size, 1.0f, MaxPointSize);
+    p.depthOffset = 0.0;
+    p.frontFacing = true;
+    const double half = std::ceil(p.size * 0.5) + 1.0;
+    p.bounds = intersect(PixelRect{int(std::floor(p.x - half)), int(std::floor(p.y - half)),
+                                   int(std::ceil(p.x + half)), int(std::ceil(p.y + half))},
+                         clip);
+    return !p.bounds.empty();
+}
+
+}  // namespace sgl

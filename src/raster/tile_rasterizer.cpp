@@ -1,0 +1,238 @@
+// SPDX-License-Identifier: MIT
+#include "raster/tile_rasterizer.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "raster/limits.h"
+#include "raster/vertex_processor.h"
+
+namespace sgl {
+
+namespace {
+
+constexpr int64_t S = SubPixelScale;
+constexpr int64_t Half = SubPixelScale / 2;
+
+int64_t floorDiv(int64_t a, int64_t b) {
+    int64_t q = a / b;
+    if ((a % b != 0) && ((a < 0) != (b < 0))) --q;
+    return q;
+}
+int64_t ceilDiv(int64_t a, int64_t b) { return -floorDiv(-a, b); }
+
+// Fills quad.varyings from per-vertex weights: `persp` are perspective-correct weights
+// (sum 1), `linear` screen-space barycentrics; n is 2 for lines, 3 for triangles.
+template <int N>
+void interpolate(const VaryingLayout& layout, const float* const* vertex, const float* provoking,
+                 const float (&persp)[N][4], const float (&linear)[N][4], FragmentQuad& quad) {
+    for (int v = 0; v < layout.count; ++v) {
+        const int k = ShadedVertices::VaryingOffset + v;
+        switch (layout.interpolation[size_t(v)]) {
+            case Interpolation::Flat:
+                for (int i = 0; i < 4; ++i) quad.varyings[v][i] = provoking[k];
+                break;
+            case Interpolation::Smooth:
+                for (int i = 0; i < 4; ++i) {
+                    float s = 0.0f;
+                    for (int j = 0; j < N; ++j) s += persp[j][i] * vertex[j][k];
+                    quad.varyings[v][i] = s;
+                }
+                break;
+            case Interpolation::NoPerspective:
+                for (int i = 0; i < 4; ++i) {
+                    float s = 0.0f;
+                    for (int j = 0; j < N; ++j) s += linear[j][i] * vertex[j][k];
+                    quad.varyings[v][i] = s;
+                }
+                break;
+        }
+    }
+}
+
+double clampDepth(double z) { return z > 0.0 ? (z < 1.0 ? z : 1.0) : 0.0; }
+
+}  // namespace
+
+int rasterizeTriangle(const FragmentContext& ctx, const TriangleSetup& t, const PixelRect& rect) {
+    const PixelRect r = intersect(t.bounds, rect);
+    if (r.empty()) return 0;
+    int written = 0;
+    FragmentQuad quad;
+    quad.gl_FrontFacing = t.frontFacing;
+    const int qx0 = r.x0 & ~1, qy0 = r.y0 & ~1;
+    for (int qy = qy0; qy <= r.y1; qy += 2) {
+        for (int qx = qx0; qx <= r.x1; qx += 2) {
+            // Edge values at the four pixel centres, exact in int64.
+            int64_t e[3][4];
+            uint32_t mask = 0;
+            for (int i = 0; i < 4; ++i) {
+                const int px = qx + (i & 1), py = qy + (i >> 1);
+                const int64_t X = px * S + Half, Y = py * S + Half;
+                bool inside = px >= r.x0 && px <= r.x1 && py >= r.y0 && py <= r.y1;
+                for (int k = 0; k < 3; ++k) {
+                    e[k][i] = t.a[k] * X + t.b[k] * Y + t.c[k];
+                    inside = inside && e[k][i] + t.bias[k] >= 0;
+                }
+                if (inside) mask |= 1u << i;
+            }
+            if (!mask) continue;
+            // Screen-space barycentrics, perspective-correct weights, depth.
+            float linear[3][4], persp[3][4];
+            double depth[4];
+            for (int i = 0; i < 4; ++i) {
+                double l[3], z = 0.0, q = 0.0;
+                for (int k = 0; k < 3; ++k) {
+                    l[k] = double(e[k][i]) * t.invArea2;
+                    z += l[k] * t.z[k];
+                    q += l[k] * double(t.invW[k]);
+                }
+                for (int k = 0; k < 3; ++k) {
+                    linear[k][i] = float(l[k]);
+                    persp[k][i] = float(l[k] * double(t.invW[k]) / q);
+                }
+                depth[i] = clampDepth(z + t.depthOffset);
+                quad.gl_FragCoord[i] = vec4(float(qx + (i & 1)) + 0.5f,
+                                            float(qy + (i >> 1)) + 0.5f, float(depth[i]), float(q));
+            }
+            interpolate<3>(ctx.layout, t.vertex, t.provoking, persp, linear, quad);
+            quad.x = qx;
+            quad.y = qy;
+            quad.mask = mask;
+            written += processQuad(ctx, quad, depth);
+        }
+    }
+    return written;
+}
+
+namespace {
+
+// Shades the single fragment (px, py) of a line or point: the quad containing it gets the
+// other lanes as helpers, interpolated with the same parameterisation.
+template <typename Param>
+int shadeSingle(const FragmentContext& ctx, int px, int py, bool frontFacing,
+                const float* const* vertex, const float* provoking, int n, Param param,
+                FragmentQuad& quad) {
+    const int qx = px & ~1, qy = py & ~1;
+    float linear[2][4], persp[2][4];
+    double depth[4];
+    for (int i = 0; i < 4; ++i) {
+        double lin[2], per[2], z, q;
+        param(qx + (i & 1), qy + (i >> 1), lin, per, z, q);
+        for (int k = 0; k < 2; ++k) {
+            linear[k][i] = float(lin[k]);
+            persp[k][i] = float(per[k]);
+        }
+        depth[i] = clampDepth(z);
+        quad.gl_FragCoord[i] = vec4(float(qx + (i & 1)) + 0.5f, float(qy + (i >> 1)) + 0.5f,
+                                    float(depth[i]), float(q));
+    }
+    if (n == 2) {
+        interpolate<2>(ctx.layout, vertex, provoking, persp, linear, quad);
+    } else {
+        const float* const one[2] = {vertex[0], vertex[0]};
+        interpolate<2>(ctx.layout, one, provoking, persp, linear, quad);
+    }
+    quad.gl_FrontFacing = frontFacing;
+    quad.x = qx;
+    quad.y = qy;
+    quad.mask = 1u << ((px - qx) + 2 * (py - qy));
+    // Lanes of the quad outside the framebuffer are never written (mask has one lane).
+    return processQuad(ctx, quad, depth);
+}
+
+}  // namespace
+
+int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRect& rect) {
+    const PixelRect r = intersect(l.bounds, rect);
+    if (r.empty()) return 0;
+    // GL 4.6 §14.5.1: an x-major line lights one column of `width` fragments for each pixel
+    // column whose centre the segment crosses; y-major lines likewise by rows. The centre
+    // interval is half-open in the direction of travel (start included, end excluded), the
+    // diamond-exit rule for segments whose ends are not on diamond edges.
+    const int64_t dx = l.x[1] - l.x[0], dy = l.y[1] - l.y[0];
+    const bool xMajor = std::abs(dx) >= std::abs(dy);
+    // Work in (major, minor) coordinates.
+    const int64_t m0 = xMajor ? l.x[0] : l.y[0], n0 = xMajor ? l.y[0] : l.x[0];
+    const int64_t dm = xMajor ? dx : dy, dn = xMajor ? dy : dx;
+    const int wi = std::max(1, int(std::lround(l.width)));
+    const int64_t den = std::abs(dm);
+    const int64_t sgn = dm > 0 ? 1 : -1;
+    // Major-axis pixel range: centres c with c in [m0, m1) (dm > 0) or (m1, m0] (dm < 0).
+    int64_t iLo, iHi;
+    if (dm > 0) {
+        iLo = ceilDiv(m0 - Half, S);
+        iHi = ceilDiv(m0 + dm - Half, S) - 1;
+    } else {
+        iLo = floorDiv(m0 + dm - Half, S) + 1;
+        iHi = floorDiv(m0 - Half, S);
+    }
+    const int rMajLo = xMajor ? r.x0 : r.y0, rMajHi = xMajor ? r.x1 : r.y1;
+    const int rMinLo = xMajor ? r.y0 : r.x0, rMinHi = xMajor ? r.y1 : r.x1;
+    iLo = std::max<int64_t>(iLo, rMajLo);
+    iHi = std::min<int64_t>(iHi, rMajHi);
+
+    const double len2 = double(dx) * double(dx) + double(dy) * double(dy);
+    auto param = [&](int px, int py, double (&lin)[2], double (&per)[2], double& z, double& q) {
+        // GL 4.6 (14.2): t = ((p_r - p_a) . (p_b - p_a)) / |p_b - p_a|^2 at the centre.
+        const double X = double(px * S + Half - l.x[0]), Y = double(py * S + Half - l.y[0]);
+        double tt = (X * double(dx) + Y * double(dy)) / len2;
+        tt = std::clamp(tt, 0.0, 1.0);
+        lin[0] = 1.0 - tt;
+        lin[1] = tt;
+        const double p0 = lin[0] * double(l.invW[0]), p1 = lin[1] * double(l.invW[1]);
+        q = p0 + p1;
+        per[0] = p0 / q;
+        per[1] = p1 / q;
+        z = lin[0] * l.z[0] + lin[1] * l.z[1] + l.depthOffset;
+    };
+
+    int written = 0;
+    FragmentQuad quad;
+    for (int64_t i = iLo; i <= iHi; ++i) {
+        // Minor coordinate of the segment at this centre: N = n0 + (c - m0) * dn / dm, kept
+        // as the exact fraction num / den.
+        const int64_t c = i * S + Half;
+        const int64_t num = n0 * den + (c - m0) * dn * sgn;
+        // Rows j whose centre j*S + Half lies in [N - wi*S/2, N + wi*S/2).
+        const int64_t halfW = int64_t(wi) * Half;
+        const int64_t jLo = ceilDiv(num - (halfW + Half) * den, S * den);
+        const int64_t jHi = ceilDiv(num + (halfW - Half) * den, S * den) - 1;
+        for (int64_t j = std::max<int64_t>(jLo, rMinLo); j <= std::min<int64_t>(jHi, rMinHi); ++j) {
+            const int px = int(xMajor ? i : j), py = int(xMajor ? j : i);
+            written += shadeSingle(ctx, px, py, l.frontFacing, l.vertex, l.provoking, 2, param, quad);
+        }
+    }
+    return written;
+}
+
+int rasterizePoint(const FragmentContext& ctx, const PointSetup& p, const PixelRect& rect) {
+    const PixelRect r = intersect(p.bounds, rect);
+    if (r.empty()) return 0;
+    // GL 2.1 §3.3 (aliased points): the size is rounded; an odd size centres the square on the
+    // pixel containing the point, an even size on the nearest pixel corner.
+    const int s = std::max(1, int(std::lround(p.size)));
+    int x0, y0;
+    if (s % 2 == 1) {
+        x0 = int(std::floor(p.x)) - (s - 1) / 2;
+        y0 = int(std::floor(p.y)) - (s - 1) / 2;
+    } else {
+        x0 = int(std::floor(p.x + 0.5)) - s / 2;
+        y0 = int(std::floor(p.y + 0.5)) - s / 2;
+    }
+    auto param = [&](int, int, double (&lin)[2], double (&per)[2], double& z, double& q) {
+        lin[0] = per[0] = 1.0;
+        lin[1] = per[1] = 0.0;
+        z = p.z + p.depthOffset;
+        q = p.invW;
+    };
+    const float* const vertex[2] = {p.vertex, p.vertex};
+    int written = 0;
+    FragmentQuad quad;
+    for (int y = std::max(y0, r.y0); y <= std::min(y0 + s - 1, r.y1); ++y)
+        for (int x = std::max(x0, r.x0); x <= std::min(x0 + s - 1, r.x1); ++x)
+            written += shadeSingle(ctx, x, y, p.frontFacing, vertex, p.vertex, 1, param, quad);
+    return written;
+}
+
+}  // namespace sgl

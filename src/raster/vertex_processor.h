@@ -1,0 +1,38 @@
+// SPDX-License-Identifier: MIT
+// Stage 1, vertex processing: runs Program::vertex once per unique vertex a draw uses and
+// stores the results (clip position, point size, varyings) in a flat array.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "shader/shader.h"
+
+namespace sgl {
+
+/// Shaded vertices, `stride` floats each: clip x, y, z, w, point size, then the varyings.
+struct ShadedVertices {
+    static constexpr int PositionOffset = 0;
+    static constexpr int PointSizeOffset = 4;
+    static constexpr int VaryingOffset = 5;
+
+    int stride = VaryingOffset;
+    std::vector<float> data;
+    std::vector<uint8_t> valid;  ///< per slot: 1 when the vertex wrote a finite gl_Position
+
+    const float* at(uint32_t slot) const { return data.data() + size_t(slot) * size_t(stride); }
+    float* at(uint32_t slot) { return data.data() + size_t(slot) * size_t(stride); }
+};
+
+/// Shades vertices [first, first + count) into slots 0..count-1. Returns the number of
+/// vertices that left gl_Position unwritten (they are marked invalid).
+uint32_t shadeVertexRange(const Program& program, const VertexAttribs& in, uint32_t first,
+                          uint32_t count, int varyingCount, ShadedVertices& out);
+
+/// Shades the vertices named by `indices` (already bounds-checked, each < vertexCount) and
+/// rewrites each index to its slot in `out`. Each unique vertex is shaded once per call.
+uint32_t shadeIndexedVertices(const Program& program, const VertexAttribs& in,
+                              std::vector<uint32_t>& indices, int varyingCount,
+                              ShadedVertices& out);
+
+}  // namespace sgl

@@ -1,0 +1,141 @@
+// SPDX-License-Identifier: MIT
+#include "shader/builtin_programs.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace sgl {
+
+Transforms Transforms::from(const mat4& clipFromEye, const mat4& eyeFromObject) {
+    Transforms t;
+    t.eyeFromObject = eyeFromObject;
+    t.clipFromObject = clipFromEye * eyeFromObject;
+    const std::optional<mat3> n = normalMatrix(eyeFromObject);
+    t.eyeNormalFromObject = n ? *n : toMat3(eyeFromObject);
+    return t;
+}
+
+namespace {
+
+vec4 position(const Transforms& xf, const VertexAttribs& in, uint32_t index) {
+    return xf.clipFromObject * in.attrib[attrib::Position].fetch(index);
+}
+
+void store(VertexOut& out, int slot, const vec3& v) {
+    out.varyings[slot] = v.x;
+    out.varyings[slot + 1] = v.y;
+    out.varyings[slot + 2] = v.z;
+}
+
+vec3 safeNormalize(const vec3& v) {
+    const float l = length(v);
+    return l > 0.0f ? v / l : vec3(0.0f, 0.0f, 1.0f);
+}
+
+// Lambert term of a point light: I * max(0, N.L) / r^2 (r clamped away from 0).
+float lambert(const PointLight& light, const vec3& pEye, const vec3& n, vec3* lDir = nullptr) {
+    const vec3 d = light.positionEye - pEye;
+    const float r2 = std::max(dot(d, d), 1e-12f);
+    const vec3 l = d / std::sqrt(r2);
+    if (lDir) *lDir = l;
+    return light.intensity * std::max(0.0f, dot(n, l)) / r2;
+}
+
+}  // namespace
+
+void ConstantColorProgram::vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const {
+    out.gl_Position = position(xf, in, index);
+}
+void ConstantColorProgram::fragment(FragmentQuad& quad) const {
+    for (int i = 0; i < 4; ++i) quad.gl_FragColor[i] = color;
+}
+
+VaryingLayout VertexColorProgram::layout() const {
+    VaryingLayout l;
+    l.count = 4;
+    l.set(0, 4, flat ? Interpolation::Flat : Interpolation::Smooth);
+    return l;
+}
+void VertexColorProgram::vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const {
+    out.gl_Position = position(xf, in, index);
+    const vec4 c = in.attrib[attrib::Color].fetch(index);
+    for (int k = 0; k < 4; ++k) out.varyings[k] = c[k];
+}
+void VertexColorProgram::fragment(FragmentQuad& quad) const {
+    for (int i = 0; i < 4; ++i) quad.gl_FragColor[i] = quad.varying4(0, i);
+}
+
+VaryingLayout GouraudLambertProgram::layout() const {
+    VaryingLayout l;
+    l.count = 3;
+    return l;
+}
+void GouraudLambertProgram::vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const {
+    const vec4 p = in.attrib[attrib::Position].fetch(index);
+    out.gl_Position = xf.clipFromObject * p;
+    const vec3 pEye = vec3(xf.eyeFromObject * p);
+    const vec3 n = safeNormalize(xf.eyeNormalFromObject * vec3(in.attrib[attrib::Normal].fetch(index)));
+    store(out, 0, ka + kd * lambert(light, pEye, n));
+}
+void GouraudLambertProgram::fragment(FragmentQuad& quad) const {
+    for (int i = 0; i < 4; ++i) quad.gl_FragColor[i] = vec4(quad.varying3(0, i), 1.0f);
+}
+
+VaryingLayout BlinnPhongProgram::layout() const {
+    VaryingLayout l;
+    l.count = 6;  // eye position, eye normal
+    return l;
+}
+void BlinnPhongProgram::vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const {
+    const vec4 p = in.attrib[attrib::Position].fetch(index);
+    out.gl_Position = xf.clipFromObject * p;
+    store(out, 0, vec3(xf.eyeFromObject * p));
+    store(out, 3, xf.eyeNormalFromObject * vec3(in.attrib[attrib::Normal].fetch(index)));
+}
+void BlinnPhongProgram::fragment(FragmentQuad& quad) const {
+    for (int i = 0; i < 4; ++i) {
+        const vec3 pEye = quad.varying3(0, i);
+        const vec3 n = safeNormalize(quad.varying3(3, i));
+        vec3 l;
+        const float diffuse = lambert(light, pEye, n, &l);
+        const vec3 v = safeNormalize(-pEye);  // the eye is at the origin of eye space
+        const vec3 h = safeNormalize(l + v);
+        const vec3 d = light.positionEye - pEye;
+        const float r2 = std::max(dot(d, d), 1e-12f);
+        const float spec = dot(n, l) > 0.0f
+                               ? light.intensity * std::pow(std::max(0.0f, dot(n, h)), shininess) / r2
+                               : 0.0f;
+        quad.gl_FragColor[i] = vec4(ka + kd * diffuse + ks * spec, 1.0f);
+    }
+}
+
+void DepthViewProgram::vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const {
+    out.gl_Position = position(xf, in, index);
+}
+void DepthViewProgram::fragment(FragmentQuad& quad) const {
+    for (int i = 0; i < 4; ++i) {
+        float g = quad.gl_FragCoord[i].z;
+        if (linearize) {
+            // gl_FragCoord.w = 1 / w_clip = 1 / eye distance for a perspective projection.
+            const float eyeZ = 1.0f / quad.gl_FragCoord[i].w;
+            g = std::clamp((eyeZ - zNear) / (zFar - zNear), 0.0f, 1.0f);
+        }
+        quad.gl_FragColor[i] = vec4(g, g, g, 1.0f);
+    }
+}
+
+VaryingLayout NormalViewProgram::layout() const {
+    VaryingLayout l;
+    l.count = 3;
+    return l;
+}
+void NormalViewProgram::vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const {
+    out.gl_Position = position(xf, in, index);
+    store(out, 0, xf.eyeNormalFromObject * vec3(in.attrib[attrib::Normal].fetch(index)));
+}
+void NormalViewProgram::fragment(FragmentQuad& quad) const {
+    for (int i = 0; i < 4; ++i)
+        quad.gl_FragColor[i] = vec4(safeNormalize(quad.varying3(0, i)) * 0.5f + vec3(0.5f), 1.0f);
+}
+
+}  // namespace sgl

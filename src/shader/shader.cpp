@@ -1,0 +1,79 @@
+// SPDX-License-Identifier: MIT
+#include "shader/shader.h"
+
+#include <cstring>
+
+namespace sgl {
+
+namespace {
+
+int typeSize(AttribType t) {
+    switch (t) {
+        case AttribType::Float: return 4;
+        case AttribType::Double: return 8;
+        case AttribType::Int8:
+        case AttribType::UInt8: return 1;
+        case AttribType::Int16:
+        case AttribType::UInt16: return 2;
+        case AttribType::Int32:
+        case AttribType::UInt32: return 4;
+    }
+    return 4;
+}
+
+template <typename T>
+T load(const unsigned char* p) {
+    T v;
+    std::memcpy(&v, p, sizeof(T));  // attribute arrays need not be aligned
+    return v;
+}
+
+// One component, converted as GL 2.1 table 2.9 says for normalized integers: unsigned c maps
+// to c / (2^b - 1) and signed c to (2c + 1) / (2^b - 1).
+float component(AttribType t, bool normalized, const unsigned char* p) {
+    switch (t) {
+        case AttribType::Float: return load<float>(p);
+        case AttribType::Double: return float(load<double>(p));
+        case AttribType::Int8: {
+            const float c = float(load<int8_t>(p));
+            return normalized ? (2.0f * c + 1.0f) / 255.0f : c;
+        }
+        case AttribType::UInt8: {
+            const float c = float(load<uint8_t>(p));
+            return normalized ? c / 255.0f : c;
+        }
+        case AttribType::Int16: {
+            const float c = float(load<int16_t>(p));
+            return normalized ? (2.0f * c + 1.0f) / 65535.0f : c;
+        }
+        case AttribType::UInt16: {
+            const float c = float(load<uint16_t>(p));
+            return normalized ? c / 65535.0f : c;
+        }
+        case AttribType::Int32: {
+            const double c = double(load<int32_t>(p));
+            return normalized ? float((2.0 * c + 1.0) / 4294967295.0) : float(c);
+        }
+        case AttribType::UInt32: {
+            const double c = double(load<uint32_t>(p));
+            return normalized ? float(c / 4294967295.0) : float(c);
+        }
+    }
+    return 0.0f;
+}
+
+}  // namespace
+
+int AttribArray::byteStride() const { return stride != 0 ? stride : size * typeSize(type); }
+
+vec4 AttribArray::fetch(uint32_t index) const {
+    if (!data) return constant;
+    const auto* p =
+        static_cast<const unsigned char*>(data) + size_t(index) * size_t(byteStride());
+    vec4 r(0.0f, 0.0f, 0.0f, 1.0f);
+    const int step = typeSize(type);
+    for (int i = 0; i < size && i < 4; ++i) r[i] = component(type, normalized, p + i * step);
+    return r;
+}
+
+}  // namespace sgl

@@ -1,0 +1,121 @@
+// SPDX-License-Identifier: MIT
+// The programmable stages as C++ objects, with GLSL-named built-ins. A Program maps one
+// vertex's attributes to gl_Position and varyings, and maps a 2x2 quad of interpolated
+// varyings to colours. raster/ calls these; a runtime-compiled GLSL program (later) and the
+// GL layer's fixed-function pipeline implement the same interface.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "math/mat.h"
+#include "math/vec.h"
+
+namespace sgl {
+
+/// Most varying floats a program may write (GL_MAX_VARYING_FLOATS of GL 2.0 is 32).
+constexpr int MaxVaryings = 32;
+/// Vertex attribute slots (GL_MAX_VERTEX_ATTRIBS minimum is 16).
+constexpr int MaxAttributes = 16;
+
+/// How a varying is interpolated across a primitive (GLSL smooth / flat / noperspective).
+enum class Interpolation : uint8_t { Smooth, Flat, NoPerspective };
+
+/// The component type of a vertex attribute array.
+enum class AttribType : uint8_t { Float, Double, Int8, UInt8, Int16, UInt16, Int32, UInt32 };
+
+/// One vertex attribute: an array in client memory, or a constant when data is null (GL's
+/// current attribute value, e.g. the glColor of a draw without a colour array).
+struct AttribArray {
+    const void* data = nullptr;
+    AttribType type = AttribType::Float;
+    int size = 4;          ///< components per vertex, 1..4
+    int stride = 0;        ///< bytes between vertices; 0 means tightly packed
+    bool normalized = false;  ///< integer types map to [0,1] / [-1,1] (GL 2.1 table 2.9)
+    vec4 constant{0, 0, 0, 1};
+
+    /// The attribute of vertex `index` as a vec4, missing components from (0, 0, 0, 1).
+    vec4 fetch(uint32_t index) const;
+    int byteStride() const;
+};
+
+/// The attribute arrays of a draw. vertexCount bounds every index: primitives that use an
+/// index >= vertexCount are dropped (defined behaviour for bad input).
+struct VertexAttribs {
+    std::array<AttribArray, MaxAttributes> attrib{};
+    uint32_t vertexCount = 0;
+};
+
+/// What the vertex stage writes for one vertex. gl_Position is in clip space.
+struct VertexOut {
+    vec4 gl_Position;
+    float gl_PointSize = 1.0f;  ///< pixels; used when the state says the program sets it
+    float varyings[MaxVaryings];
+};
+
+/// One 2x2 quad of fragments. Lane i is at pixel (x + (i & 1), y + (i >> 1)) in GL window
+/// coordinates (origin bottom-left), so lane 1 - lane 0 is d/dx and lane 2 - lane 0 is d/dy.
+/// Lanes outside the primitive are helpers: their inputs are extrapolated so derivatives
+/// exist, and nothing they output is written.
+struct FragmentQuad {
+    // Inputs.
+    float varyings[MaxVaryings][4];  ///< [component][lane], interpolated per Program::layout
+    vec4 gl_FragCoord[4];  ///< window x, y (pixel centres), depth z in [0, 1], w = 1 / clip w
+    bool gl_FrontFacing = true;
+    int x = 0, y = 0;      ///< window position of lane 0, pixels
+    /// Coverage: bit i set when lane i is inside the primitive. Clear bits to discard.
+    uint32_t mask = 0;
+
+    // Outputs.
+    vec4 gl_FragColor[4];   ///< colour per lane; components are clamped to [0, 1] for RGBA8
+    float gl_FragDepth[4];  ///< read only when Program::writesDepth(); preset to gl_FragCoord.z
+
+    bool covered(int lane) const { return (mask >> lane) & 1u; }
+    void discard(int lane) { mask &= ~(1u << lane); }
+    float varying(int slot, int lane) const { return varyings[slot][lane]; }
+    vec2 varying2(int slot, int lane) const {
+        return {varyings[slot][lane], varyings[slot + 1][lane]};
+    }
+    vec3 varying3(int slot, int lane) const {
+        return {varyings[slot][lane], varyings[slot + 1][lane], varyings[slot + 2][lane]};
+    }
+    vec4 varying4(int slot, int lane) const {
+        return {varyings[slot][lane], varyings[slot + 1][lane], varyings[slot + 2][lane],
+                varyings[slot + 3][lane]};
+    }
+    /// Screen-space derivatives of a varying component (coarse, as GLSL dFdx/dFdy allow).
+    float dFdx(int slot) const { return varyings[slot][1] - varyings[slot][0]; }
+    float dFdy(int slot) const { return varyings[slot][2] - varyings[slot][0]; }
+};
+
+/// The varyings a program writes: how many floats, and how each is interpolated.
+struct VaryingLayout {
+    int count = 0;
+    std::array<Interpolation, MaxVaryings> interpolation{};  ///< Smooth by default
+
+    /// Marks `n` components starting at `slot` with mode `mode`.
+    void set(int slot, int n, Interpolation mode) {
+        for (int i = 0; i < n; ++i) interpolation[size_t(slot + i)] = mode;
+    }
+};
+
+/// A shader program. Implementations hold their uniforms as members; raster/ calls vertex()
+/// once per unique vertex of a draw and fragment() once per 2x2 quad that has coverage.
+/// Both are const and may be called from several threads at once.
+class Program {
+public:
+    virtual ~Program() = default;
+
+    virtual VaryingLayout layout() const = 0;
+    /// Reads vertex `index` from `in`, writes out.gl_Position and out.varyings[0..count).
+    virtual void vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const = 0;
+    /// Writes quad.gl_FragColor for the covered lanes; may clear quad.mask bits (discard).
+    virtual void fragment(FragmentQuad& quad) const = 0;
+
+    /// True when fragment() writes gl_FragDepth (disables early depth testing).
+    virtual bool writesDepth() const { return false; }
+    /// True when fragment() may discard (clear mask bits).
+    virtual bool mayDiscard() const { return false; }
+};
+
+}  // namespace sgl

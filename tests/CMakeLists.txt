@@ -1,0 +1,1 @@
+# Integration and image tests (unit tests live beside the code in src/<module>/).
