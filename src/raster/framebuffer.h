@@ -4,6 +4,7 @@
 // OSMesa-style "render into my buffer" case) or be owned.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
@@ -70,11 +71,12 @@ private:
     std::vector<uint8_t> stencil_;  ///< D24S8 only
 };
 
-/// float colour in [0, 1] to unorm8, rounding to nearest (GL 4.6 §2.3.5.1: round(c * 255)).
+/// float colour in [0, 1] to unorm8, rounding to nearest (GL 4.6 §2.3.5.1: round(c * 255)),
+/// ties to even in float as Mesa does (so 0.5/255 -> 0 and 2.5/255 -> 2).
 inline uint8_t floatToUnorm8(float c) {
     if (!(c > 0.0f)) return 0;  // also NaN
     if (c >= 1.0f) return 255;
-    return uint8_t(c * 255.0f + 0.5f);
+    return uint8_t(std::nearbyint(c * 255.0f));
 }
 
 }  // namespace sgl

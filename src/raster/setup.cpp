@@ -39,7 +39,9 @@ PixelRect intersect(const PixelRect& a, const PixelRect& b) {
 
 namespace {
 
-int64_t snap(double v) { return std::llround(v * double(SubPixelScale)); }
+// Window coordinate to sub-pixel units, rounding to nearest with ties to even (as llvmpipe
+// does; the default floating-point rounding mode is assumed).
+int64_t snap(double v) { return int64_t(std::nearbyint(v * double(SubPixelScale))); }
 
 int64_t floorDiv(int64_t a, int64_t b) {
     int64_t q = a / b;
@@ -63,10 +65,11 @@ PixelRect centresIn(int64_t xLo, int64_t xHi, int64_t yLo, int64_t yHi) {
 
 bool edgeIncludesCentres(int64_t dx, int64_t dy) {
     // Counter-clockwise in y-up window coordinates: the interior is to the left of each
-    // edge. A "left" edge runs downwards (dy < 0); a "top" edge is horizontal with the
-    // interior below it, so it runs towards -x. Those two kinds own their centres, which
-    // gives every centre on a shared edge to exactly one of the two triangles.
-    return dy < 0 || (dy == 0 && dx < 0);
+    // edge. A "left" edge (interior on its +x side) runs downwards, dy < 0; a "bottom" edge
+    // (horizontal, interior above) runs towards +x. Those two kinds own the centres on them,
+    // which gives every centre on a shared edge to exactly one of the two triangles. This is
+    // Mesa llvmpipe's rule in GL window coordinates (D3D's top-left rule seen with y down).
+    return dy < 0 || (dy == 0 && dx > 0);
 }
 
 bool setupTriangle(const WindowVertex (&w)[3], const float* const (&vertex)[3],

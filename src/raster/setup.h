@@ -75,8 +75,9 @@ struct PointSetup {
     bool frontFacing;
 };
 
-/// The edge rule, in window coordinates (y up), for an edge of a counter-clockwise triangle
-/// running (dx, dy): true when pixel centres exactly on it are inside.
+/// The fill rule, in window coordinates (y up), for an edge of a counter-clockwise triangle
+/// running (dx, dy): true when pixel centres exactly on it are inside. Left edges and bottom
+/// edges include their centres; right and top edges do not.
 bool edgeIncludesCentres(int64_t dx, int64_t dy);
 
 /// Sets up triangle (v0, v1, v2) given in window coordinates; returns false when it has zero

@@ -209,17 +209,18 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
 int rasterizePoint(const FragmentContext& ctx, const PointSetup& p, const PixelRect& rect) {
     const PixelRect r = intersect(p.bounds, rect);
     if (r.empty()) return 0;
-    // GL 2.1 §3.3 (aliased points): the size is rounded; an odd size centres the square on the
-    // pixel containing the point, an even size on the nearest pixel corner.
-    const int s = std::max(1, int(std::lround(p.size)));
-    int x0, y0;
-    if (s % 2 == 1) {
-        x0 = int(std::floor(p.x)) - (s - 1) / 2;
-        y0 = int(std::floor(p.y)) - (s - 1) / 2;
-    } else {
-        x0 = int(std::floor(p.x + 0.5)) - s / 2;
-        y0 = int(std::floor(p.y + 0.5)) - s / 2;
-    }
+    // Aliased points (GL 4.6 §14.4.2): a square of integer side n centred on the point. As in
+    // llvmpipe, n is the size rounded with halves going down, the centre is snapped to the
+    // sub-pixel grid, and pixel i is inside when x - n/2 < i + 1/2 <= x + n/2. For odd n that
+    // is the pixel holding the point and its neighbours; for even n the square is centred on
+    // the nearest pixel corner, as the spec says.
+    const int n = std::max(1, int(std::ceil(double(p.size) - 0.5)));
+    const int64_t X = int64_t(std::nearbyint(p.x * double(S)));
+    const int64_t Y = int64_t(std::nearbyint(p.y * double(S)));
+    const int x0 = int(floorDiv(X - int64_t(n + 1) * Half, S) + 1);
+    const int x1 = int(floorDiv(X + int64_t(n - 1) * Half, S));
+    const int y0 = int(floorDiv(Y - int64_t(n + 1) * Half, S) + 1);
+    const int y1 = int(floorDiv(Y + int64_t(n - 1) * Half, S));
     auto param = [&](int, int, double (&lin)[2], double (&per)[2], double& z, double& q) {
         lin[0] = per[0] = 1.0;
         lin[1] = per[1] = 0.0;
@@ -229,8 +230,8 @@ int rasterizePoint(const FragmentContext& ctx, const PointSetup& p, const PixelR
     const float* const vertex[2] = {p.vertex, p.vertex};
     int written = 0;
     FragmentQuad quad;
-    for (int y = std::max(y0, r.y0); y <= std::min(y0 + s - 1, r.y1); ++y)
-        for (int x = std::max(x0, r.x0); x <= std::min(x0 + s - 1, r.x1); ++x)
+    for (int y = std::max(y0, r.y0); y <= std::min(y1, r.y1); ++y)
+        for (int x = std::max(x0, r.x0); x <= std::min(x1, r.x1); ++x)
             written += shadeSingle(ctx, x, y, p.frontFacing, vertex, p.vertex, 1, param, quad);
     return written;
 }

@@ -1,0 +1,9 @@
+#!/usr/bin/env bash
+# The main job: builds softgl and renders the gallery of every task and demo into ./gallery
+# (open gallery/index.html). Extra arguments go to `softgl gallery` (e.g. -o DIR).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+cmake --preset release >/dev/null
+cmake --build --preset release -j "$(nproc)" --target softgl
+./build/release/src/app/softgl gallery "$@"
