@@ -1,0 +1,155 @@
+// SPDX-License-Identifier: MIT
+// The test oracle: a slow reference rasterizer written from the rules in words, independent of
+// src/raster's setup, clipper and tile rasterizer (it shares only math/ types, the depth key
+// mapping of raster/depth_format.h and the state enums of raster/state.h). Every pixel is
+// decided by a plain loop over the bounding box with exact integer edge functions, so it can be
+// read and checked by hand. Below it, in namespace sgl::harness, are the helpers the tests use
+// to drive the real pipeline (a pass-through program, attribute set-up, image dumps).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "math/vec.h"
+#include "raster/depth_format.h"
+#include "raster/framebuffer.h"
+#include "raster/pipeline.h"
+#include "raster/state.h"
+#include "shader/shader.h"
+
+namespace sgl::ref {
+
+/// Sub-pixel grid of the reference: 1/256 pixel, the precision the pipeline promises.
+constexpr int64_t SubPixels = 256;
+
+/// A vertex in window coordinates: x, y in pixels (origin bottom-left, y up, pixel (i, j) has its
+/// centre at (i + 0.5, j + 0.5)); z is window depth (0 near, 1 far).
+struct WinVertex {
+    double x = 0, y = 0, z = 0;
+};
+
+/// One covered pixel and its window depth (not clamped).
+struct Fragment {
+    int x = 0, y = 0;
+    double z = 0;
+};
+
+/// Pixels [x0, x1) x [y0, y1) that fragments may land on (framebuffer, viewport, scissor).
+struct Bounds {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+/// Rounds a window coordinate (pixels) to the nearest 1/256 pixel (ties to even), in 1/256
+/// units.
+int64_t snap(double pixels);
+
+/// The fill rule for an edge of a counter-clockwise (y-up) triangle that runs (dx, dy): true
+/// when pixel centres exactly on the edge belong to this triangle ("left" and "bottom" edges).
+bool edgeOwnsCentres(int64_t dx, int64_t dy);
+
+/// Covered pixels of a triangle in window coordinates, row by row, within `bounds`. The
+/// triangle is snapped to 1/256 pixel first; zero snapped area gives no pixels; either winding
+/// is accepted. Depth is sum(lambda_i z_i) with lambda_i = E_i / area2 (barycentrics of the
+/// snapped triangle at the pixel centre).
+std::vector<Fragment> rasterTriangle(const WinVertex (&v)[3], const Bounds& bounds);
+
+/// Signed twice-area of the snapped triangle, 1/256 units squared (> 0 counter-clockwise).
+int64_t snappedArea2(const WinVertex (&v)[3]);
+
+/// Distance in pixels from (px, py) to the nearest edge of a closed polygon (window coords).
+double distanceToOutline(const std::vector<WinVertex>& polygon, double px, double py);
+
+/// Clip-space side of the reference. Viewport as GL defines it (§13.8.1); depth range near/far.
+struct ViewTransform {
+    Viewport viewport;
+    ClipDepth clipDepth = ClipDepth::NegativeOneToOne;
+};
+
+/// Window coordinates of a clip-space point with w > 0: divide, then the viewport mapping.
+WinVertex toWindow(const dvec4& clip, const ViewTransform& view);
+
+/// Clips a clip-space polygon (Sutherland-Hodgman, in double) against near, far, w > 0 and
+/// |x|, |y| <= guard * w. `guard` (NDC units) only has to keep the polygon's window coordinates
+/// finite and small; anything clipped by it lies outside the viewport. Returns the polygon in
+/// the same winding, empty when nothing is left.
+std::vector<dvec4> clipPolygon(const std::vector<dvec4>& polygon, ClipDepth clipDepth,
+                               double guard = 4.0);
+
+/// The reference for a clip-space triangle: clip, divide, fan-triangulate, rasterTriangle each
+/// piece. `outline` (optional) receives the clipped polygon in window coordinates, for
+/// tolerance tests near its edges.
+std::vector<Fragment> rasterClipTriangle(const dvec4 (&v)[3], const ViewTransform& view,
+                                         const Bounds& bounds,
+                                         std::vector<WinVertex>* outline = nullptr);
+
+/// GL's depth comparison `fragment OP stored` on stored keys, written from the GL table.
+bool depthPasses(CompareFunc f, uint32_t fragmentKey, uint32_t storedKey);
+
+/// A reference render target: one 32-bit value per pixel (what the test calls its colour) and
+/// a depth key per pixel, row 0 at the bottom.
+class Target {
+public:
+    Target(int width, int height, DepthFormat format);
+
+    int width() const { return width_; }
+    int height() const { return height_; }
+    void clear(uint32_t value, double depth);
+    /// Writes `value` to every fragment passing the depth test (when `depthTest`); depth is
+    /// written when the test passes and `depthWrite`.
+    void draw(const std::vector<Fragment>& fragments, uint32_t value, bool depthTest,
+              CompareFunc func, bool depthWrite);
+    uint32_t value(int x, int y) const { return value_[index(x, y)]; }
+    uint32_t depthKey(int x, int y) const { return depth_[index(x, y)]; }
+
+private:
+    size_t index(int x, int y) const { return size_t(y) * size_t(width_) + size_t(x); }
+    int width_, height_;
+    DepthFormat format_;
+    std::vector<uint32_t> value_, depth_;
+};
+
+}  // namespace sgl::ref
+
+namespace sgl::harness {
+
+/// A program whose vertex stage copies attribute 0 (a vec4) to gl_Position unchanged, so a
+/// test controls clip coordinates exactly, and whose varyings are attribute 1's components.
+/// The fragment stage writes `color`, or calls `shade` per covered lane when it is set.
+class ClipSpaceProgram final : public Program {
+public:
+    int varyingCount = 0;  ///< 0..4, taken from attribute 1
+    Interpolation interpolation = Interpolation::Smooth;
+    vec4 color{1, 1, 1, 1};
+    std::function<vec4(const FragmentQuad&, int lane)> shade;
+
+    VaryingLayout layout() const override;
+    void vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const override;
+    void fragment(FragmentQuad& quad) const override;
+};
+
+/// Attribute arrays of vec4 positions (attribute 0) and optional vec4 varyings (attribute 1).
+/// The vectors must outlive the draw.
+VertexAttribs makeAttribs(const std::vector<vec4>& positions,
+                          const std::vector<vec4>* varyings = nullptr);
+
+/// State for a viewport covering the framebuffer.
+PipelineState fullViewport(const Framebuffer& fb);
+
+/// NDC position (w = 1) whose window coordinates under `vp` are (x, y) to float precision,
+/// and the window coordinates the pipeline will actually compute from it.
+vec4 ndcFromWindow(const Viewport& vp, double x, double y, double zWindow);
+ref::WinVertex windowOfNdc(const Viewport& vp, const vec4& ndc);
+
+/// Bounds of the framebuffer.
+ref::Bounds boundsOf(const Framebuffer& fb);
+
+/// Writes the colour buffer to $SOFTGL_TEST_DUMP/<name>.png when that variable is set, so
+/// the images a test renders can be looked at. Does nothing otherwise.
+void dumpImage(const std::string& name, const Framebuffer& fb);
+
+/// Number of pixels with red channel r (the "hit count" of additive tests).
+int countRed(const Framebuffer& fb, uint8_t r);
+
+}  // namespace sgl::harness
