@@ -267,6 +267,20 @@ void dumpImage(const std::string& name, const Framebuffer& fb) {
     if (!s) std::fprintf(stderr, "dumpImage: %s\n", s.error().toString().c_str());
 }
 
+void dumpCounts(const std::string& name, const Framebuffer& fb) {
+    const char* dir = std::getenv("SOFTGL_TEST_DUMP");
+    if (!dir || !*dir) return;
+    Image img = fb.readColor();
+    for (size_t i = 0; i < img.rgba.size(); i += 4) {
+        const uint8_t n = img.rgba[i];
+        img.rgba[i] = n > 0 ? 255 : 0;
+        img.rgba[i + 1] = img.rgba[i + 2] = n == 1 ? 255 : 0;
+        img.rgba[i + 3] = 255;
+    }
+    const Status s = writePng(std::string(dir) + "/" + name + ".png", img);
+    if (!s) std::fprintf(stderr, "dumpCounts: %s\n", s.error().toString().c_str());
+}
+
 int countRed(const Framebuffer& fb, uint8_t r) {
     int n = 0;
     for (int y = 0; y < fb.height(); ++y)

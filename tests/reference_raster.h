@@ -149,6 +149,9 @@ ref::Bounds boundsOf(const Framebuffer& fb);
 /// the images a test renders can be looked at. Does nothing otherwise.
 void dumpImage(const std::string& name, const Framebuffer& fb);
 
+/// Like dumpImage for additive hit-count images (red = hits): 0 black, 1 white, more red.
+void dumpCounts(const std::string& name, const Framebuffer& fb);
+
 /// Number of pixels with red channel r (the "hit count" of additive tests).
 int countRed(const Framebuffer& fb, uint8_t r);
 
