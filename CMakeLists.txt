@@ -30,6 +30,8 @@ add_subdirectory(src/util)
 add_subdirectory(src/math)
 add_subdirectory(src/shader)
 add_subdirectory(src/raster)
+add_subdirectory(src/scene)
+add_subdirectory(src/io)
 add_subdirectory(src/app)
 
 if(SOFTGL_BUILD_TESTS)

@@ -1,0 +1,12 @@
+# io/: mesh file readers and writers (OBJ, OFF). Every parser reports errors with a FileLoc.
+file(GLOB IO_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+file(GLOB IO_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+list(REMOVE_ITEM IO_SOURCES ${IO_TESTS} "")
+if(NOT IO_SOURCES)
+  return()
+endif()
+add_library(softgl_io STATIC ${IO_SOURCES})
+target_link_libraries(softgl_io PUBLIC softgl_scene softgl_math softgl_util)
+if(SOFTGL_BUILD_TESTS AND IO_TESTS)
+  softgl_add_test(softgl_io_test SOURCES ${IO_TESTS} LIBS softgl_io)
+endif()
