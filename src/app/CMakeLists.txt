@@ -10,3 +10,7 @@ target_link_libraries(softgl_app
 
 add_executable(softgl main.cpp)
 target_link_libraries(softgl PRIVATE softgl_app)
+
+if(SOFTGL_BUILD_TESTS)
+  softgl_add_test(softgl_app_test SOURCES core_geometry_test.cpp cli_test.cpp LIBS softgl_app)
+endif()
