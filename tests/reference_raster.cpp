@@ -154,6 +154,32 @@ std::vector<dvec4> clipPolygon(const std::vector<dvec4>& polygon, ClipDepth clip
     return cur;
 }
 
+double DepthPlane::slope() const { return std::sqrt(a * a + b * b); }
+
+DepthPlane depthPlaneOf(const std::vector<WinVertex>& p) {
+    // Largest |area| triple: the best conditioned fit.
+    double best = 0.0;
+    size_t bi = 0, bj = 1, bk = 2;
+    for (size_t i = 0; i < p.size(); ++i)
+        for (size_t j = i + 1; j < p.size(); ++j)
+            for (size_t k = j + 1; k < p.size(); ++k) {
+                const double area = std::abs((p[j].x - p[i].x) * (p[k].y - p[i].y) -
+                                             (p[k].x - p[i].x) * (p[j].y - p[i].y));
+                if (area > best) best = area, bi = i, bj = j, bk = k;
+            }
+    DepthPlane plane;
+    if (best == 0.0) return plane;
+    // Solve z = a x + b y + c through the three points (Cramer's rule on the differences).
+    const WinVertex &o = p[bi], &u = p[bj], &v = p[bk];
+    const double ux = u.x - o.x, uy = u.y - o.y, uz = u.z - o.z;
+    const double vx = v.x - o.x, vy = v.y - o.y, vz = v.z - o.z;
+    const double det = ux * vy - vx * uy;
+    plane.a = (uz * vy - vz * uy) / det;
+    plane.b = (ux * vz - vx * uz) / det;
+    plane.c = o.z - plane.a * o.x - plane.b * o.y;
+    return plane;
+}
+
 std::vector<Fragment> rasterClipTriangle(const dvec4 (&v)[3], const ViewTransform& view,
                                          const Bounds& bounds, std::vector<WinVertex>* outline) {
     const std::vector<dvec4> poly = clipPolygon({v[0], v[1], v[2]}, view.clipDepth);

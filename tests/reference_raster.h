@@ -77,6 +77,19 @@ WinVertex toWindow(const dvec4& clip, const ViewTransform& view);
 std::vector<dvec4> clipPolygon(const std::vector<dvec4>& polygon, ClipDepth clipDepth,
                                double guard = 4.0);
 
+/// A plane z = a x + b y + c over window coordinates (pixels).
+struct DepthPlane {
+    double a = 0, b = 0, c = 0;
+    double at(double x, double y) const { return a * x + b * y + c; }
+    /// |grad z|, window depth per pixel.
+    double slope() const;
+};
+
+/// The plane through a polygon's (unsnapped) window vertices, fitted to its largest-area
+/// vertex triple. For a clipped triangle that is the exact depth plane of the original
+/// triangle: z_ndc is affine in screen space for any planar primitive.
+DepthPlane depthPlaneOf(const std::vector<WinVertex>& polygon);
+
 /// The reference for a clip-space triangle: clip, divide, fan-triangulate, rasterTriangle each
 /// piece. `outline` (optional) receives the clipped polygon in window coordinates, for
 /// tolerance tests near its edges.

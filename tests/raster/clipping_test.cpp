@@ -1,0 +1,384 @@
+// SPDX-License-Identifier: MIT
+// Clipping: triangles crossing the near plane, wholly behind the eye, with w near 0 or
+// negative, and with coordinates of 1e30 and 1e38, compared with the reference's own
+// Sutherland-Hodgman clipper; lines and points through the same cases. Nothing may crash, no
+// NaN may reach the depth buffer, and no clipped polygon may cover a pixel twice.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "math/transform.h"
+#include "raster/pipeline.h"
+#include "reference_raster.h"
+
+namespace sgl {
+namespace {
+
+using harness::ClipSpaceProgram;
+using ref::WinVertex;
+
+constexpr int W = 160, H = 120;
+
+/// Coverage slack (pixels): the pipeline stores clipped vertices as float clip coordinates
+/// (relative error 2^-24) and clips x/y at its guard band (+-32768 px) where the reference
+/// clips at NDC +-4, so its polygon edges may sit up to ~0.01 px from the reference's (32768 px
+/// * 2^-23 from the rounding, plus 1/512 px per snapped end). Pixels whose centre is closer
+/// than this to the reference outline may differ; all others must match.
+constexpr double EdgeSlack = 1.0 / 32.0;
+
+/// Depth slack. Depth is interpolated over the snapped triangle from the z of its unsnapped
+/// vertices, so it departs from the triangle's exact depth plane by
+///   sum_i lambda_i grad(z) . (p_i - snap(p_i))  <=  |grad z| * sqrt(2) / 512
+/// (lambda_i >= 0 inside, summing to 1; the plane is affine, so this is exact, not a first
+/// approximation). Thin, steep triangles have a large |grad z|, and the pipeline and the
+/// reference cut different polygons (guard band vs NDC +-4), so instead of comparing the two
+/// depths we compare each with the exact plane: the reference within the snapping bound, the
+/// pipeline within |grad z| * DepthSlackPixels + 1e-6, where 0.01 px covers the snapping
+/// (0.0028 px) plus the float rounding of clipped vertices at the guard band (32768 px * 2^-23
+/// * sqrt(2) = 0.0055 px), and 1e-6 covers the float rounding of clipped z and the D32F store.
+constexpr double DepthSlackPixels = 0.01;
+
+struct ClipResult {
+    int mismatches = 0;  ///< coverage differences farther than EdgeSlack from the outline
+    int doubles = 0;     ///< pixels hit more than once
+    int badDepth = 0;    ///< D32F keys that are NaN or outside [0, 1]
+    int depthOff = 0;    ///< covered pixels whose depth is off the triangle's plane
+    int refDepthOff = 0; ///< the same for the reference (a check of the reference itself)
+    size_t covered = 0;  ///< reference fragments
+    std::string first;
+};
+
+class ClipHarness {
+public:
+    ClipHarness()
+        : fb_(std::move(Framebuffer::create(W, H, DepthFormat::D32F).value())),
+          state_(harness::fullViewport(fb_)) {
+        state_.depthTest = true;
+        state_.depthFunc = CompareFunc::Always;
+        state_.blend.enabled = true;  // count hits in red
+        state_.blend.dstRgb = state_.blend.dstAlpha = BlendFactor::One;
+        program_.color = vec4(1.0f / 255.0f, 0, 0, 0);
+        view_.viewport = state_.viewport;
+    }
+
+    Framebuffer& fb() { return fb_; }
+
+    ClipResult run(const vec4 (&clip)[3], DrawStats* statsOut = nullptr) {
+        ClipResult res;
+        fb_.clearColor(vec4(0, 0, 0, 0));
+        fb_.clearDepth(1.0);
+        const std::vector<vec4> pos = {clip[0], clip[1], clip[2]};
+        DrawCall dc;
+        dc.count = 3;
+        Result<DrawStats> r = renderer_.draw(fb_, state_, program_, harness::makeAttribs(pos), dc);
+        std::ostringstream msg;
+        msg.precision(9);
+        msg << "clip (" << clip[0] << ", " << clip[1] << ", " << clip[2] << ")";
+        if (!r) {
+            ++res.mismatches;
+            res.first = "draw failed: " + r.error().toString() + " " + msg.str();
+            return res;
+        }
+        if (statsOut) *statsOut = *r;
+
+        const dvec4 v[3] = {dvec4(clip[0]), dvec4(clip[1]), dvec4(clip[2])};
+        std::vector<WinVertex> outline;
+        const std::vector<ref::Fragment> frags =
+            ref::rasterClipTriangle(v, view_, harness::boundsOf(fb_), &outline);
+        res.covered = frags.size();
+        const ref::DepthPlane plane = ref::depthPlaneOf(outline);
+        std::vector<double> z(size_t(W * H), NAN);
+        for (const ref::Fragment& f : frags) z[size_t(f.y * W + f.x)] = f.z;
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) {
+                const int n = fb_.color(x, y)[0];
+                const double want = z[size_t(y * W + x)];
+                res.doubles += n > 1 ? 1 : 0;
+                const float d = std::bit_cast<float>(fb_.depthKey(x, y));
+                if (!(d >= 0.0f && d <= 1.0f)) ++res.badDepth;
+                const bool near = !outline.empty() &&
+                                  ref::distanceToOutline(outline, x + 0.5, y + 0.5) < EdgeSlack;
+                if ((n > 0) != !std::isnan(want) && !near) {
+                    if (res.mismatches++ == 0)
+                        res.first = "pixel (" + std::to_string(x) + ", " + std::to_string(y) +
+                                    (n > 0 ? ") extra " : ") missing ") + msg.str();
+                } else if (n > 0 && !std::isnan(want)) {
+                    // Both against the exact plane, clamped as the pipeline clamps window depth
+                    // (clamping cannot increase a difference).
+                    const double exact = plane.at(x + 0.5, y + 0.5);
+                    const double g = plane.slope();
+                    if (std::abs(want - exact) > g * std::sqrt(2.0) / 512.0 * (1 + 1e-9) + 1e-12)
+                        ++res.refDepthOff;
+                    const double ze = std::clamp(exact, 0.0, 1.0);
+                    if (std::abs(double(d) - ze) > g * DepthSlackPixels + 1e-6 && ++res.depthOff == 1 &&
+                        res.first.empty()) {
+                        std::ostringstream m;
+                        m.precision(9);
+                        m << "depth at (" << x << ", " << y << ") " << d << ", plane " << ze
+                          << ", reference " << want << ", |grad z| " << g << " " << msg.str();
+                        res.first = m.str();
+                    }
+                }
+            }
+        return res;
+    }
+
+private:
+    Framebuffer fb_;
+    PipelineState state_;
+    ClipSpaceProgram program_;
+    ref::ViewTransform view_;
+    Renderer renderer_;
+};
+
+void expectClean(const ClipResult& r, const std::string& what) {
+    EXPECT_EQ(r.mismatches, 0) << what << ": " << r.first;
+    EXPECT_EQ(r.doubles, 0) << what;
+    EXPECT_EQ(r.badDepth, 0) << what;
+    EXPECT_EQ(r.depthOff, 0) << what << ": " << r.first;
+    EXPECT_EQ(r.refDepthOff, 0) << what << " (the reference's depth is off its own bound)";
+}
+
+TEST(Clipping, PerspectiveTrianglesCrossingTheNearPlaneMatchReference) {
+    ClipHarness h;
+    std::mt19937 rng(31);
+    auto uni = [&](float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); };
+    const mat4 clipFromEye = perspectiveDegrees(70.0f, float(W) / H, 0.5f, 50.0f);
+    size_t total = 0;
+    int crossing = 0;
+    for (int i = 0; i < 400; ++i) {
+        vec4 c[3];
+        // Eye z from 5 behind the eye to 40 ahead.
+        for (vec4& v : c) v = clipFromEye * vec4(uni(-12, 12), uni(-9, 9), uni(-40, 5), 1.0f);
+        crossing += ((c[0].z < -c[0].w) + (c[1].z < -c[1].w) + (c[2].z < -c[2].w)) % 3 != 0;
+        const ClipResult r = h.run(c);
+        total += r.covered;
+        expectClean(r, "triangle " + std::to_string(i));
+        if (i == 5) harness::dumpCounts("clip_perspective", h.fb());
+    }
+    EXPECT_GT(crossing, 100);
+    EXPECT_GT(total, 100000u);
+}
+
+TEST(Clipping, WhollyBehindTheEyeDrawsNothing) {
+    ClipHarness h;
+    const mat4 clipFromEye = perspectiveDegrees(70.0f, float(W) / H, 0.5f, 50.0f);
+    std::mt19937 rng(5);
+    auto uni = [&](float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); };
+    for (int i = 0; i < 100; ++i) {
+        vec4 c[3];
+        // Behind the eye (eye z > 0); without clipping, the divide by the negative w would
+        // mirror these onto the screen.
+        for (vec4& v : c) v = clipFromEye * vec4(uni(-5, 5), uni(-5, 5), uni(0.01f, 10), 1.0f);
+        DrawStats s;
+        const ClipResult r = h.run(c, &s);
+        EXPECT_EQ(r.covered, 0u);
+        EXPECT_EQ(h.fb().color(W / 2, H / 2)[0], 0);
+        EXPECT_EQ(harness::countRed(h.fb(), 0), W * H) << "triangle " << i;
+        EXPECT_EQ(s.fragments, 0u);
+        EXPECT_EQ(s.clippedAway, 1u);
+    }
+}
+
+TEST(Clipping, WNearZeroAndNegativeMatchReference) {
+    ClipHarness h;
+    std::mt19937 rng(11);
+    auto uni = [&](float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); };
+    const float ws[] = {1e-7f, 0.0f, -1e-7f, -1.0f, 1.0f, 1e-30f, -0.0f};
+    size_t total = 0;
+    for (int i = 0; i < 600; ++i) {
+        vec4 c[3];
+        for (vec4& v : c) {
+            const float w = (rng() % 2) ? ws[rng() % 7] : uni(-1, 2);
+            // z within the depth range often enough for the near/far planes to keep something.
+            v = vec4(uni(-1.5f, 1.5f), uni(-1.5f, 1.5f), uni(-1, 1) * std::abs(w), w);
+        }
+        const ClipResult r = h.run(c);
+        total += r.covered;
+        expectClean(r, "triangle " + std::to_string(i));
+    }
+    EXPECT_GT(total, 100000u);
+}
+
+TEST(Clipping, HugeCoordinatesMatchReference) {
+    ClipHarness h;
+    std::mt19937 rng(13);
+    auto uni = [&](float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); };
+    size_t total = 0;
+    for (float big : {1e30f, 1e38f, 3.4e38f}) {
+        for (int i = 0; i < 100; ++i) {
+            vec4 c[3];
+            for (vec4& v : c) v = vec4(uni(-0.9f, 0.9f), uni(-0.9f, 0.9f), uni(-0.9f, 0.9f), 1.0f);
+            // One or two vertices pushed out along x or y (or in w, making them tiny in NDC).
+            const int k = int(rng() % 3);
+            switch (rng() % 4) {
+                case 0: c[k].x = (rng() % 2 ? big : -big); break;
+                case 1: c[k].y = (rng() % 2 ? big : -big); break;
+                case 2: c[k] = vec4(c[k].x * big, c[k].y * big, c[k].z * big, big); break;
+                case 3:
+                    c[k].x = big;
+                    c[(k + 1) % 3].y = -big;
+                    break;
+            }
+            const ClipResult r = h.run(c);
+            total += r.covered;
+            expectClean(r, "big " + std::to_string(big) + " triangle " + std::to_string(i));
+        }
+    }
+    EXPECT_GT(total, 50000u);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Lines and points.
+
+/// Liang-Barsky in double against near, far and w > 0 (the x/y planes are not needed: the
+/// pipeline clips lines to the viewport and the check below only looks inside it).
+bool clipSegment(dvec4& a, dvec4& b) {
+    double t0 = 0, t1 = 1;
+    auto planes = {+[](const dvec4& p) { return p.z + p.w; }, +[](const dvec4& p) { return p.w - p.z; },
+                   +[](const dvec4& p) { return p.w - 1e-12; }};
+    for (auto d : planes) {
+        const double da = d(a), db = d(b);
+        if (da < 0 && db < 0) return false;
+        if (da >= 0 && db >= 0) continue;
+        const double t = da / (da - db);
+        if (da < 0) t0 = std::max(t0, t);
+        else t1 = std::min(t1, t);
+    }
+    if (t0 > t1) return false;
+    const dvec4 a0 = a;
+    a = a0 + (b - a0) * t0;
+    b = a0 + (b - a0) * t1;
+    return true;
+}
+
+double distanceToSegment(const WinVertex& a, const WinVertex& b, double x, double y) {
+    return ref::distanceToOutline({a, b}, x, y);
+}
+
+TEST(Clipping, LinesCrossingTheNearPlaneStayOnTheirVisiblePart) {
+    Framebuffer fb = std::move(Framebuffer::create(W, H, DepthFormat::D32F).value());
+    Renderer renderer;
+    PipelineState st = harness::fullViewport(fb);
+    st.depthTest = true;
+    st.depthFunc = CompareFunc::Always;
+    ClipSpaceProgram prog;
+    const mat4 clipFromEye = perspectiveDegrees(70.0f, float(W) / H, 0.5f, 50.0f);
+    ref::ViewTransform view;
+    view.viewport = st.viewport;
+    std::mt19937 rng(17);
+    auto uni = [&](float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); };
+    int drawnLines = 0;
+    for (int i = 0; i < 300; ++i) {
+        // One end in front of the near plane, the other behind the eye (or past it).
+        const vec4 a = clipFromEye * vec4(uni(-4, 4), uni(-3, 3), uni(-20, -1), 1.0f);
+        const vec4 b = clipFromEye * vec4(uni(-4, 4), uni(-3, 3), uni(-0.4f, 8), 1.0f);
+        fb.clearColor(vec4(0, 0, 0, 0));
+        fb.clearDepth(1.0);
+        const std::vector<vec4> pos = {a, b};
+        DrawCall dc;
+        dc.topology = Topology::Lines;
+        dc.count = 2;
+        ASSERT_TRUE(renderer.draw(fb, st, prog, harness::makeAttribs(pos), dc).ok());
+        dvec4 ca(a), cb(b);
+        ASSERT_TRUE(clipSegment(ca, cb));
+        const WinVertex wa = ref::toWindow(ca, view), wb = ref::toWindow(cb, view);
+        // Every fragment lies on the visible part: a width-1 line lights pixels whose centre is
+        // within half a pixel of the segment along the minor axis, so within 0.75 px of it.
+        int lit = 0, off = 0, badDepth = 0;
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) {
+                if (fb.color(x, y)[0] == 0) continue;
+                ++lit;
+                off += distanceToSegment(wa, wb, x + 0.5, y + 0.5) > 0.75 ? 1 : 0;
+                const float d = std::bit_cast<float>(fb.depthKey(x, y));
+                badDepth += (d >= 0.0f && d <= 1.0f) ? 0 : 1;
+            }
+        EXPECT_EQ(off, 0) << "line " << i << " lights pixels off its visible part";
+        EXPECT_EQ(badDepth, 0) << "line " << i;
+        // And it lights about one pixel per major-axis step of the part inside the screen:
+        // clip the window segment to the screen and compare.
+        double t0 = 0, t1 = 1;
+        const double dx = wb.x - wa.x, dy = wb.y - wa.y;
+        auto cut = [&](double p, double q) {  // keep p * t <= q
+            if (p == 0) return q >= 0;
+            const double t = q / p;
+            if (p < 0) t0 = std::max(t0, t);
+            else t1 = std::min(t1, t);
+            return true;
+        };
+        const bool in = cut(-dx, wa.x) && cut(dx, W - wa.x) && cut(-dy, wa.y) && cut(dy, H - wa.y) && t0 < t1;
+        const double major = in ? std::max(std::abs(dx), std::abs(dy)) * (t1 - t0) : 0.0;
+        EXPECT_NEAR(lit, major, 2.0) << "line " << i;
+        drawnLines += lit > 0;
+    }
+    EXPECT_GT(drawnLines, 150);
+}
+
+TEST(Clipping, PointsOutsideOrWithBadWAreDiscarded) {
+    Framebuffer fb = std::move(Framebuffer::create(W, H, DepthFormat::D32F).value());
+    Renderer renderer;
+    PipelineState st = harness::fullViewport(fb);
+    st.depthTest = true;
+    st.pointSize = 3;
+    ClipSpaceProgram prog;
+    const std::vector<vec4> pos = {
+        vec4(0, 0, 0, 0),        vec4(0, 0, 0, -1),     vec4(0.1f, 0, 0, 1e-7f),
+        vec4(0, 0, 2, 1),        vec4(0, 0, -2, 1),     vec4(1e30f, 0, 0, 1),
+        vec4(0, 1e38f, 0, 1),    vec4(0, 0, 0, -1e-7f), vec4(-0.5f, -0.5f, -0.5f, -1),
+        vec4(0.5f, 0.5f, 0, 1),  // the one visible point: window (120, 90)
+    };
+    fb.clearColor(vec4(0, 0, 0, 0));
+    fb.clearDepth(1.0);
+    DrawCall dc;
+    dc.topology = Topology::Points;
+    dc.count = uint32_t(pos.size());
+    Result<DrawStats> r = renderer.draw(fb, st, prog, harness::makeAttribs(pos), dc);
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(r->clippedAway, pos.size() - 1);
+    EXPECT_EQ(r->fragments, 9u);
+    EXPECT_EQ(harness::countRed(fb, 255), 9);
+    for (int y = 89; y <= 91; ++y)
+        for (int x = 119; x <= 121; ++x) EXPECT_EQ(fb.color(x, y)[0], 255) << x << ", " << y;
+}
+
+TEST(Clipping, LinesWithBadWOrHugeCoordinatesAreSafe) {
+    Framebuffer fb = std::move(Framebuffer::create(W, H, DepthFormat::D32F).value());
+    Renderer renderer;
+    PipelineState st = harness::fullViewport(fb);
+    st.depthTest = true;
+    st.depthFunc = CompareFunc::Always;
+    st.lineWidth = 3;
+    ClipSpaceProgram prog;
+    std::mt19937 rng(19);
+    auto uni = [&](float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); };
+    const float special[] = {0.0f, -0.0f, 1e-7f, -1e-7f, -1.0f, 1e30f, 1e38f, -1e38f};
+    std::vector<vec4> pos;
+    for (int i = 0; i < 2000; ++i) {
+        vec4 v(uni(-2, 2), uni(-2, 2), uni(-1, 1), uni(-1, 2));
+        for (int k = 0; k < 4; ++k)
+            if (rng() % 4 == 0) v[k] = special[rng() % 8];
+        pos.push_back(v);
+    }
+    fb.clearColor(vec4(0, 0, 0, 0));
+    fb.clearDepth(1.0);
+    for (Topology t : {Topology::Lines, Topology::LineStrip, Topology::Points, Topology::Triangles}) {
+        DrawCall dc;
+        dc.topology = t;
+        dc.count = uint32_t(pos.size());
+        ASSERT_TRUE(renderer.draw(fb, st, prog, harness::makeAttribs(pos), dc).ok());
+    }
+    harness::dumpImage("clip_bad_lines", fb);
+    int bad = 0;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const float d = std::bit_cast<float>(fb.depthKey(x, y));
+            bad += (d >= 0.0f && d <= 1.0f) ? 0 : 1;
+        }
+    EXPECT_EQ(bad, 0);
+}
+
+}  // namespace
+}  // namespace sgl
