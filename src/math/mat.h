@@ -107,7 +107,12 @@ constexpr Mat<4, T> toMat4(const Mat<3, T>& m) {
 template <int N, typename T>
 T determinant(const Mat<N, T>& m);
 /// The inverse, or nullopt when the matrix is singular (|det| not above a tiny relative
-/// threshold, or not finite).
+/// threshold, or not finite). The threshold is scale-invariant: m counts as singular when
+/// |det| <= N^2 * epsilon(T) times the smaller of (product of column norms) and (product of
+/// row norms), computed on m divided by a power of two (against over/underflow): about 1.9e-6 of
+/// Hadamard's bound for mat4 (3.6e-15 for dmat4). So m * 1e-6 or diag(1e6, 1e6, 1e6, 1) still
+/// inverts; rank-deficient, zero, NaN/inf input, or an inverse that overflows give nullopt.
+/// Details in mat.cpp. Provided for N = 2, 3, 4 and T = float, double.
 template <int N, typename T>
 std::optional<Mat<N, T>> inverse(const Mat<N, T>& m);
 /// The normal matrix transpose(inverse(mat3(m))); nullopt when mat3(m) is singular.
