@@ -17,6 +17,8 @@ option(SOFTGL_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitiz
 include(cmake/Warnings.cmake)
 include(cmake/Sanitizers.cmake)
 if(SOFTGL_BUILD_TESTS)
+  # Before any add_subdirectory, so unit tests beside the code (src/*/x_test.cpp) register too.
+  enable_testing()
   find_package(GTest REQUIRED)
   find_package(glm REQUIRED)
   include(cmake/Testing.cmake)
@@ -35,6 +37,5 @@ add_subdirectory(src/io)
 add_subdirectory(src/app)
 
 if(SOFTGL_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
