@@ -1,5 +1,22 @@
 # Integration and image tests (unit tests live beside the code in src/<module>/).
 
+# --- mesa_diff_test (tests/mesa/): softgl compared with Mesa's OSMesa/llvmpipe ------------
+# OSMesa is linked into this test binary only. Registered by hand rather than through
+# softgl_add_test so that each test also gets LSAN_OPTIONS with the suppressions for leaks
+# inside libOSMesa/LLVM (tests/mesa/lsan.supp); ASan stays on.
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+add_executable(softgl_mesa_diff_test
+  mesa/mesa_diff_test.cpp mesa/osmesa_renderer.cpp mesa/softgl_renderer.cpp)
+target_link_libraries(softgl_mesa_diff_test PRIVATE softgl_raster softgl_shader softgl_math
+  softgl_util PkgConfig::OSMESA GTest::gtest GTest::gtest_main softgl_warnings)
+target_compile_definitions(softgl_mesa_diff_test PRIVATE SOFTGL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(softgl_mesa_diff_test DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT "SOFTGL_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+             ENVIRONMENT_MODIFICATION
+             "LSAN_OPTIONS=string_append::suppressions=${CMAKE_CURRENT_SOURCE_DIR}/mesa/lsan.supp"
+             LABELS mesa)
+# --- end mesa_diff_test -------------------------------------------------------------------
+
 # --- Raster oracle tests: the reference rasterizer (reference_raster.*) and the pipeline
 # --- checked against it and against analytic expectations (tests/raster/).
 softgl_add_test(softgl_raster_test
@@ -22,3 +39,7 @@ target_compile_definitions(softgl_cli_e2e_test PRIVATE SOFTGL_BINARY="$<TARGET_F
   SOFTGL_CLI_WORK_DIR="${CMAKE_CURRENT_BINARY_DIR}/cli_e2e")
 add_dependencies(softgl_cli_e2e_test softgl)  # the tests run the binary
 # --- end of golden and softgl command tests
+
+# --- Module layering: no module includes a header of a module above it (ARCHITECTURE.md).
+add_test(NAME module_dependencies_point_downward
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/check_module_deps.sh ${PROJECT_SOURCE_DIR})
