@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "app/core_scenes.h"
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -65,6 +64,7 @@ Rect panelRect(const Framebuffer& fb, int i, int n) {
 }
 
 float aspectOf(const Rect& r) { return float(r.width) / float(r.height); }
+float aspectOf(const Framebuffer& fb) { return float(fb.width()) / float(fb.height()); }
 
 void clearPanel(Framebuffer& fb, const Rect& r, vec4 color, double depth) {
     fb.clearColor(color, &r);
@@ -126,6 +126,20 @@ Showcase makeShowcase(float aspect, double t) {
 
 const vec4 Backdrop{0.12f, 0.13f, 0.16f, 1.0f};
 
+/// Draws the showcase's filled meshes over fb's colour (which the caller clears), depth
+/// tested and back-face culled, each with the program `makeProgram(showcase, item)` returns.
+template <typename MakeProgram>
+Status drawShowcase(Framebuffer& fb, const SceneParams& p, MakeProgram makeProgram) {
+    fb.clearDepth(1.0);
+    Drawer d(fb);
+    d.state.depthTest = true;
+    d.state.cull = CullMode::Back;
+    const Showcase s = makeShowcase(aspectOf(fb), p.timeSeconds);
+    for (const Showcase::Item& item : s.items)
+        if (Status st = d.triangles(makeProgram(s, item), *item.mesh); !st) return st;
+    return Ok{};
+}
+
 // ---------------------------------------------------------------------------------------
 // The scenes.
 
@@ -150,30 +164,19 @@ Status renderHelloTriangle(Framebuffer& fb, const SceneParams&) {
 
 Status renderGouraudLambert(Framebuffer& fb, const SceneParams& p) {
     fb.clearColor(Backdrop);
-    fb.clearDepth(1.0);
-    Drawer d(fb);
-    d.state.depthTest = true;
-    d.state.cull = CullMode::Back;
-    const Showcase s = makeShowcase(aspectOf(Rect{0, 0, fb.width(), fb.height()}), p.timeSeconds);
-    for (const Showcase::Item& item : s.items) {
+    return drawShowcase(fb, p, [](const Showcase& s, const Showcase::Item& item) {
         GouraudLambertProgram prog;
         prog.xf = s.transformsOf(item);
         prog.light = s.light;
         prog.kd = item.albedo;
         prog.ka = item.albedo * 0.15f;
-        if (Status st = d.triangles(prog, *item.mesh); !st) return st;
-    }
-    return Ok{};
+        return prog;
+    });
 }
 
 Status renderBlinnPhong(Framebuffer& fb, const SceneParams& p) {
     fb.clearColor(Backdrop);
-    fb.clearDepth(1.0);
-    Drawer d(fb);
-    d.state.depthTest = true;
-    d.state.cull = CullMode::Back;
-    const Showcase s = makeShowcase(aspectOf(Rect{0, 0, fb.width(), fb.height()}), p.timeSeconds);
-    for (const Showcase::Item& item : s.items) {
+    return drawShowcase(fb, p, [](const Showcase& s, const Showcase::Item& item) {
         BlinnPhongProgram prog;
         prog.xf = s.transformsOf(item);
         prog.light = s.light;
@@ -181,51 +184,37 @@ Status renderBlinnPhong(Framebuffer& fb, const SceneParams& p) {
         prog.ka = item.albedo * 0.15f;
         prog.ks = vec3(0.5f);
         prog.shininess = 40.0f;
-        if (Status st = d.triangles(prog, *item.mesh); !st) return st;
-    }
-    return Ok{};
+        return prog;
+    });
 }
 
 Status renderDepthView(Framebuffer& fb, const SceneParams& p) {
-    // White background = far; nearer surfaces are darker.
-    fb.clearColor(vec4(1.0f));
-    fb.clearDepth(1.0);
-    Drawer d(fb);
-    d.state.depthTest = true;
-    d.state.cull = CullMode::Back;
-    const Showcase s = makeShowcase(aspectOf(Rect{0, 0, fb.width(), fb.height()}), p.timeSeconds);
-    for (const Showcase::Item& item : s.items) {
+    fb.clearColor(vec4(1.0f));  // the background is far: white
+    return drawShowcase(fb, p, [](const Showcase& s, const Showcase::Item& item) {
         DepthViewProgram prog;
         prog.xf = s.transformsOf(item);
         // Raw window depth would crowd everything into a few grey levels near 1; map the eye
-        // distances the visible surfaces occupy (about 3.6 to 4.6 units) to the full range instead.
+        // distances of the visible surfaces (about 3.6 to 4.6 units) to the full range.
         prog.linearize = true;
         prog.zNear = 3.5f;
         prog.zFar = 4.8f;
-        if (Status st = d.triangles(prog, *item.mesh); !st) return st;
-    }
-    return Ok{};
+        return prog;
+    });
 }
 
 Status renderNormalView(Framebuffer& fb, const SceneParams& p) {
     fb.clearColor(vec4(0.0f, 0.0f, 0.0f, 1.0f));
-    fb.clearDepth(1.0);
-    Drawer d(fb);
-    d.state.depthTest = true;
-    d.state.cull = CullMode::Back;
-    const Showcase s = makeShowcase(aspectOf(Rect{0, 0, fb.width(), fb.height()}), p.timeSeconds);
-    for (const Showcase::Item& item : s.items) {
+    return drawShowcase(fb, p, [](const Showcase& s, const Showcase::Item& item) {
         NormalViewProgram prog;
         prog.xf = s.transformsOf(item);
-        if (Status st = d.triangles(prog, *item.mesh); !st) return st;
-    }
-    return Ok{};
+        return prog;
+    });
 }
 
 Status renderWireframe(Framebuffer& fb, const SceneParams& p) {
     fb.clearColor(vec4(0.02f, 0.03f, 0.05f, 1.0f));
     Drawer d(fb);  // no depth test: hidden edges show too, as in a classic wireframe
-    const Showcase s = makeShowcase(aspectOf(Rect{0, 0, fb.width(), fb.height()}), p.timeSeconds);
+    const Showcase s = makeShowcase(aspectOf(fb), p.timeSeconds);
     for (const Showcase::Item& item : s.items) {
         ConstantColorProgram prog;
         prog.xf = s.transformsOf(item);
@@ -391,8 +380,7 @@ Status renderAlphaBlending(Framebuffer& fb, const SceneParams&) {
     fb.clearDepth(1.0);
     Drawer d(fb);
     d.state.depthTest = true;
-    const float aspect = float(fb.width()) / float(fb.height());
-    const mat4 clipFromEye = perspectiveDegrees(40.0f, aspect, 1.0f, 10.0f);
+    const mat4 clipFromEye = perspectiveDegrees(40.0f, aspectOf(fb), 1.0f, 10.0f);
     const mat4 eyeFromWorld = translate(vec3(0.0f, 0.0f, -4.0f));
 
     // Opaque first: the board (as a backdrop 1 unit behind the origin) and the sphere.
