@@ -213,10 +213,12 @@ int rasterizePoint(const FragmentContext& ctx, const PointSetup& p, const PixelR
     // llvmpipe, n is the size rounded with halves going down, the centre is snapped to the
     // sub-pixel grid, and pixel i is inside when x - n/2 < i + 1/2 <= x + n/2. For odd n that
     // is the pixel holding the point and its neighbours; for even n the square is centred on
-    // the nearest pixel corner, as the spec says.
+    // the nearest pixel corner, as the spec says. A y exactly halfway between two sub-pixel
+    // steps snaps down (llvmpipe rounds half up in its y-down coordinates; measured against
+    // OSMesa by tests/mesa); in x either tie rule gives the same pixels.
     const int n = std::max(1, int(std::ceil(double(p.size) - 0.5)));
     const int64_t X = int64_t(std::nearbyint(p.x * double(S)));
-    const int64_t Y = int64_t(std::nearbyint(p.y * double(S)));
+    const int64_t Y = int64_t(std::ceil(p.y * double(S) - 0.5));
     const int x0 = int(floorDiv(X - int64_t(n + 1) * Half, S) + 1);
     const int x1 = int(floorDiv(X + int64_t(n - 1) * Half, S));
     const int y0 = int(floorDiv(Y - int64_t(n + 1) * Half, S) + 1);
