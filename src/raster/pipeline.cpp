@@ -62,8 +62,10 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
         return Error("indexed draw without an index array");
     if (call.count == 0) return stats;
 
-    // The clip rectangle: framebuffer, viewport (the guard band lets primitives extend past
-    // it) and scissor.
+    // The clip rectangle: framebuffer, viewport and scissor. Clipping against x/y happens only
+    // at the guard band, so the viewport bound is applied here, per pixel, instead. (GL would
+    // let wide lines and points whose vertices are inside spill past the viewport; softgl
+    // cuts them at it, as llvmpipe's viewport scissoring does.)
     Viewport vp = state.viewport;
     vp.width = std::clamp(vp.width, 0, MaxViewportDim);
     vp.height = std::clamp(vp.height, 0, MaxViewportDim);

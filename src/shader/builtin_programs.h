@@ -87,8 +87,9 @@ public:
     void fragment(FragmentQuad& quad) const override;
 };
 
-/// Grey = window depth gl_FragCoord.z, or, when linearize is set, the eye distance mapped
-/// linearly from [zNear, zFar] to [0, 1] (for perspective projections with those planes).
+/// Grey = window depth gl_FragCoord.z, or, when linearize is set, the eye distance (1 / w_clip
+/// of a perspective projection) mapped linearly from [zNear, zFar] to [0, 1]; the range need
+/// not be the projection's planes.
 class DepthViewProgram final : public Program {
 public:
     Transforms xf;
