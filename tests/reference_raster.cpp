@@ -195,6 +195,10 @@ std::vector<Fragment> rasterClipTriangle(const dvec4 (&v)[3], const ViewTransfor
     return out;
 }
 
+bool depthKeyMatches(DepthFormat f, uint32_t key, double zRef) {
+    return key >= depthToKey(f, zRef - KeySlack) && key <= depthToKey(f, zRef + KeySlack);
+}
+
 bool depthPasses(CompareFunc f, uint32_t fragmentKey, uint32_t storedKey) {
     switch (f) {
         case CompareFunc::Never: return false;
@@ -211,11 +215,13 @@ bool depthPasses(CompareFunc f, uint32_t fragmentKey, uint32_t storedKey) {
 
 Target::Target(int width, int height, DepthFormat format)
     : width_(width), height_(height), format_(format),
-      value_(size_t(width) * size_t(height), 0), depth_(size_t(width) * size_t(height), 0) {}
+      value_(size_t(width) * size_t(height), 0), depth_(size_t(width) * size_t(height), 0),
+      z_(size_t(width) * size_t(height), 0.0) {}
 
 void Target::clear(uint32_t value, double depth) {
     std::fill(value_.begin(), value_.end(), value);
     std::fill(depth_.begin(), depth_.end(), depthToKey(format_, depth));
+    std::fill(z_.begin(), z_.end(), depth);
 }
 
 void Target::draw(const std::vector<Fragment>& fragments, uint32_t value, bool depthTest,
@@ -225,7 +231,10 @@ void Target::draw(const std::vector<Fragment>& fragments, uint32_t value, bool d
         if (depthTest) {
             const uint32_t key = depthToKey(format_, f.z);
             if (!depthPasses(func, key, depth_[i])) continue;
-            if (depthWrite) depth_[i] = key;
+            if (depthWrite) {
+                depth_[i] = key;
+                z_[i] = f.z;
+            }
         }
         value_[i] = value;
     }

@@ -97,6 +97,16 @@ std::vector<Fragment> rasterClipTriangle(const dvec4 (&v)[3], const ViewTransfor
                                          const Bounds& bounds,
                                          std::vector<WinVertex>* outline = nullptr);
 
+/// Depth tolerance of key comparisons: the pipeline and the reference both compute
+/// sum(lambda_i z_i) in double, but the pipeline multiplies by a precomputed 1 / area2 where
+/// the reference divides, and sums in its own vertex order. Those differ by a few ulps
+/// (< 1e-15 for z in [0, 1]), which changes a stored key only where the depth lies that close
+/// to a rounding boundary of the format (not rare on structured scenes, whose depths are often
+/// exact ties). A key matches when it is the rounding of some depth within KeySlack of the
+/// reference: 1000x the expected error and still 60000x below a D24 step.
+constexpr double KeySlack = 1e-12;
+bool depthKeyMatches(DepthFormat f, uint32_t key, double zRef);
+
 /// GL's depth comparison `fragment OP stored` on stored keys, written from the GL table.
 bool depthPasses(CompareFunc f, uint32_t fragmentKey, uint32_t storedKey);
 
@@ -115,12 +125,15 @@ public:
               CompareFunc func, bool depthWrite);
     uint32_t value(int x, int y) const { return value_[index(x, y)]; }
     uint32_t depthKey(int x, int y) const { return depth_[index(x, y)]; }
+    /// The unquantised depth whose key is stored (the clear depth until a fragment writes).
+    double depth(int x, int y) const { return z_[index(x, y)]; }
 
 private:
     size_t index(int x, int y) const { return size_t(y) * size_t(width_) + size_t(x); }
     int width_, height_;
     DepthFormat format_;
     std::vector<uint32_t> value_, depth_;
+    std::vector<double> z_;
 };
 
 }  // namespace sgl::ref

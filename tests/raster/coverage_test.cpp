@@ -23,18 +23,6 @@ using ref::WinVertex;
 /// through NDC).
 using WinTri = std::array<dvec3, 3>;
 
-/// Depth tolerance: the pipeline and the reference both compute sum(lambda_i z_i) in double,
-/// but the pipeline multiplies by a precomputed 1 / area2 where the reference divides, and
-/// sums in its own vertex order. Those differ by a few ulps (< 1e-15 for z in [0, 1]). A key
-/// may therefore differ only where the reference depth lies within that distance of a
-/// rounding boundary of the format; we accept any key that is the rounding of a depth within
-/// DepthSlack of the reference, 1000x the expected error and still 60000x below a D24 step.
-constexpr double DepthSlack = 1e-12;
-
-bool depthKeyMatches(DepthFormat f, uint32_t got, double zRef) {
-    return got >= depthToKey(f, zRef - DepthSlack) && got <= depthToKey(f, zRef + DepthSlack);
-}
-
 struct Config {
     const char* name;
     int fbWidth, fbHeight;
@@ -222,7 +210,7 @@ public:
                 if (want != got) {
                     if (wrong++ == 0)
                         msg << "pixel (" << x << ", " << y << ") " << (want ? "missing" : "extra");
-                } else if (want && !depthKeyMatches(format_, fb_.depthKey(x, y), z)) {
+                } else if (want && !ref::depthKeyMatches(format_, fb_.depthKey(x, y), z)) {
                     if (wrong++ == 0)
                         msg << "pixel (" << x << ", " << y << ") depth key " << fb_.depthKey(x, y)
                             << " (z " << fb_.depth(x, y) << "), reference z " << z << " key "
