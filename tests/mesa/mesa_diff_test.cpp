@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
-// softgl against Mesa's OSMesa (llvmpipe): the same scenes rendered through both, compared
-// pixel by pixel. Each test's tolerance and the reason for it come from
-// tests/mesa/expectations.txt; /tmp/mesa_findings.md (copied in docs where kept) describes the
-// measured llvmpipe rules that softgl follows and the three it deliberately does not
-// (polygon-offset unit, 8-bit integer blending, 32-bit depth). On failure the first failing
-// scene is written to mesa_diff/<test>_{mesa,softgl,diff}.png in the working directory.
+// softgl against Mesa's OSMesa (llvmpipe): the same scenes rendered through both
+// (osmesa_renderer.h, softgl_renderer.h) and compared pixel by pixel. Each test's tolerance
+// and its reason come from tests/mesa/expectations.txt; the llvmpipe rules softgl follows,
+// and the three it deliberately does not (polygon-offset unit, 8-bit integer blending, a
+// 32-bit depth request giving 24 bits), are named there. On failure the first failing scene
+// is written to mesa_diff/<test>_{mesa,softgl,diff}.png under the working directory.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -35,7 +35,7 @@ namespace {
 
 struct Expectation {
     double tolerance = 0.0;
-    std::string unit;    ///< what the tolerance counts: pixels, channel, depth, lines
+    std::string unit;  ///< what the tolerance counts: pixels, channel, depth, lines
     std::string reason;
 };
 
@@ -136,7 +136,8 @@ struct WinVertex {
 SceneDraw drawOf(Topology topology, const std::vector<WinVertex>& v, int w, int h) {
     SceneDraw d;
     d.topology = topology;
-    for (const WinVertex& p : v) d.vertices.push_back({clipFromWindow(p.x, p.y, p.z, w, h), p.color});
+    for (const WinVertex& p : v)
+        d.vertices.push_back({clipFromWindow(p.x, p.y, p.z, w, h), p.color});
     return d;
 }
 
@@ -151,10 +152,10 @@ struct PixelDiff {
 };
 
 struct Comparison {
-    int pixelsOver = 0;     ///< pixels with a channel difference above the tolerance, not excused
-    int pixelsExcused = 0;  ///< pixels above the tolerance but excused
+    int pixelsOver = 0;       ///< pixels with a channel difference above the tolerance, not excused
+    int pixelsExcused = 0;    ///< pixels above the tolerance but excused
     int pixelsDiffering = 0;  ///< pixels with any difference at all
-    int maxChannel = 0;     ///< largest channel difference over non-excused pixels
+    int maxChannel = 0;       ///< largest channel difference over non-excused pixels
     std::vector<PixelDiff> over;  ///< the first few of pixelsOver
 };
 
@@ -166,7 +167,8 @@ Comparison compare(const RenderResult& a, const RenderResult& b, int channelTol,
     for (int y = 0; y < a.height; ++y) {
         for (int x = 0; x < a.width; ++x) {
             int m = 0;
-            for (int k = 0; k < 4; ++k) m = std::max(m, std::abs(int(a.pixel(x, y)[k]) - int(b.pixel(x, y)[k])));
+            for (int k = 0; k < 4; ++k)
+                m = std::max(m, std::abs(int(a.pixel(x, y)[k]) - int(b.pixel(x, y)[k])));
             if (m == 0) continue;
             ++c.pixelsDiffering;
             const bool isExcused = m > channelTol && excused && excused(x, y);
@@ -211,7 +213,8 @@ std::string describeScene(const Scene& s) {
 
 // Writes mesa_diff/<name>_{mesa,softgl,diff}.png: the diff is red where a pixel is over the
 // tolerance, yellow where excused, and a dimmed copy of Mesa's image elsewhere.
-void saveImages(const std::string& name, const Rendered& r, int channelTol, const ExcuseFn& excused) {
+void saveImages(const std::string& name, const Rendered& r, int channelTol,
+                const ExcuseFn& excused) {
     std::filesystem::create_directories("mesa_diff");
     const std::string base = "mesa_diff/" + name;
     Image diff = r.mesa.toImage();
@@ -219,7 +222,8 @@ void saveImages(const std::string& name, const Rendered& r, int channelTol, cons
         for (int x = 0; x < r.mesa.width; ++x) {
             int m = 0;
             for (int k = 0; k < 4; ++k)
-                m = std::max(m, std::abs(int(r.mesa.pixel(x, y)[k]) - int(r.softgl.pixel(x, y)[k])));
+                m = std::max(m,
+                             std::abs(int(r.mesa.pixel(x, y)[k]) - int(r.softgl.pixel(x, y)[k])));
             uint8_t* p = diff.pixel(x, r.mesa.height - 1 - y);
             if (m > channelTol) {
                 const bool ex = excused && excused(x, y);
@@ -233,7 +237,8 @@ void saveImages(const std::string& name, const Rendered& r, int channelTol, cons
         }
     }
     for (auto [suffix, img] : {std::pair<const char*, Image>{"_mesa.png", r.mesa.toImage()},
-                               {"_softgl.png", r.softgl.toImage()}, {"_diff.png", diff}}) {
+                               {"_softgl.png", r.softgl.toImage()},
+                               {"_diff.png", diff}}) {
         Status st = writePng(base + suffix, img);
         if (!st) ADD_FAILURE() << st.error().toString();
     }
@@ -264,9 +269,9 @@ struct Tally {
         if (c.pixelsOver == 0) return;
         ++scenesFailing;
         if (scenesFailing <= 3) {
-            std::string msg = stringPrintf("%s: scene %d: %d pixels over tolerance %d\n%s\n",
-                                           name.c_str(), scenes - 1, c.pixelsOver, channelTol,
-                                           describeScene(scene).c_str());
+            std::string msg =
+                stringPrintf("%s: scene %d: %d pixels over tolerance %d\n%s\n", name.c_str(),
+                             scenes - 1, c.pixelsOver, channelTol, describeScene(scene).c_str());
             for (const PixelDiff& d : c.over)
                 msg += stringPrintf("  pixel (%d,%d): mesa %s softgl %s\n", d.x, d.y,
                                     rgbaString(r.mesa.pixel(d.x, d.y)).c_str(),
@@ -280,10 +285,11 @@ struct Tally {
     }
 
     void print() const {
-        std::printf("[result] %s: %d scenes, %d failing; pixels over tolerance %ld, excused %ld, "
-                    "differing at all %ld; max channel difference (not excused) %d\n",
-                    name.c_str(), scenes, scenesFailing, pixelsOver, pixelsExcused,
-                    pixelsDiffering, maxChannel);
+        std::printf(
+            "[result] %s: %d scenes, %d failing; pixels over tolerance %ld, excused %ld, "
+            "differing at all %ld; max channel difference (not excused) %d\n",
+            name.c_str(), scenes, scenesFailing, pixelsOver, pixelsExcused, pixelsDiffering,
+            maxChannel);
     }
 };
 
@@ -304,7 +310,8 @@ std::vector<std::array<size_t, 3>> triangleIndices(Topology t, size_t n) {
         for (size_t i = 0; i + 2 < n; i += 3) out.push_back({i, i + 1, i + 2});
     if (t == Topology::TriangleStrip)
         for (size_t i = 0; i + 2 < n; ++i)
-            out.push_back(i % 2 ? std::array<size_t, 3>{i + 1, i, i + 2} : std::array<size_t, 3>{i, i + 1, i + 2});
+            out.push_back(i % 2 ? std::array<size_t, 3>{i + 1, i, i + 2}
+                                : std::array<size_t, 3>{i, i + 1, i + 2});
     if (t == Topology::TriangleFan)
         for (size_t i = 1; i + 1 < n; ++i) out.push_back({0, i, i + 1});
     return out;
@@ -350,21 +357,26 @@ std::vector<uint8_t> nearMovedEdges(const Scene& s, double delta, bool allEdges)
             }
             std::vector<dvec2> w;
             for (const P& q : out)
-                w.push_back({(q.c.x / q.c.w + 1.0) * 0.5 * s.width, (q.c.y / q.c.w + 1.0) * 0.5 * s.height});
+                w.push_back({(q.c.x / q.c.w + 1.0) * 0.5 * s.width,
+                             (q.c.y / q.c.w + 1.0) * 0.5 * s.height});
             auto outside = [&](const dvec2& v) {
                 return v.x < 0 || v.x > s.width || v.y < 0 || v.y > s.height;
             };
             for (size_t i = 0; i < w.size(); ++i) {
                 const size_t j = (i + 1) % w.size();
-                const bool moved = allEdges || out[i].made || out[j].made || outside(w[i]) || outside(w[j]);
+                const bool moved =
+                    allEdges || out[i].made || out[j].made || outside(w[i]) || outside(w[j]);
                 if (!moved) continue;
                 const int x0 = std::max(0, int(std::floor(std::min(w[i].x, w[j].x) - delta - 1)));
-                const int x1 = std::min(s.width - 1, int(std::ceil(std::max(w[i].x, w[j].x) + delta + 1)));
+                const int x1 =
+                    std::min(s.width - 1, int(std::ceil(std::max(w[i].x, w[j].x) + delta + 1)));
                 const int y0 = std::max(0, int(std::floor(std::min(w[i].y, w[j].y) - delta - 1)));
-                const int y1 = std::min(s.height - 1, int(std::ceil(std::max(w[i].y, w[j].y) + delta + 1)));
+                const int y1 =
+                    std::min(s.height - 1, int(std::ceil(std::max(w[i].y, w[j].y) + delta + 1)));
                 for (int y = y0; y <= y1; ++y)
                     for (int x = x0; x <= x1; ++x)
-                        if (distanceToSegment(x + 0.5, y + 0.5, w[i].x, w[i].y, w[j].x, w[j].y) <= delta)
+                        if (distanceToSegment(x + 0.5, y + 0.5, w[i].x, w[i].y, w[j].x, w[j].y) <=
+                            delta)
                             mask[size_t(y) * size_t(s.width) + size_t(x)] = 1;
             }
         }
@@ -373,7 +385,8 @@ std::vector<uint8_t> nearMovedEdges(const Scene& s, double delta, bool allEdges)
 }
 
 ExcuseFn maskExcuse(const std::vector<uint8_t>& mask, int width) {
-    return [&mask, width](int x, int y) { return mask[size_t(y) * size_t(width) + size_t(x)] != 0; };
+    return
+        [&mask, width](int x, int y) { return mask[size_t(y) * size_t(width) + size_t(x)] != 0; };
 }
 
 /// How far Mesa's clipped vertices can move an edge: the new vertex is snapped to 1/256 in
@@ -388,10 +401,10 @@ struct Segment {
 
 /// Why a pixel's coverage by a set of lines may differ between Mesa and softgl.
 enum class LineCase {
-    End,          ///< in the first or last major-axis column (row) of a segment: diamond exit
-    ExactTie,     ///< a band edge (line +- width/2 along the minor axis) passes exactly
-                  ///< through the pixel centre
-    NearTie,      ///< ... within 1/256 pixel of it (Mesa moves and re-snaps the endpoints)
+    End,       ///< in the first or last major-axis column (row) of a segment: diamond exit
+    ExactTie,  ///< a band edge (line +- width/2 along the minor axis) passes exactly
+               ///< through the pixel centre
+    NearTie,   ///< ... within 1/256 pixel of it (Mesa moves and re-snaps the endpoints)
     Unexplained,
 };
 
@@ -412,8 +425,10 @@ LineCase explainLinePixel(const std::vector<Segment>& segs, int x, int y) {
         if (std::abs(centre - n) > halfW + 1.0) continue;  // not near this segment at all
         if (i - iLo <= 1 || iHi - i <= 1) return LineCase::End;
         const double d = std::min(std::abs(centre - (n - halfW)), std::abs(centre - (n + halfW)));
-        if (d < 1e-9) best = LineCase::ExactTie;
-        else if (d <= 1.0 / 256.0 + 1e-9 && best != LineCase::ExactTie) best = LineCase::NearTie;
+        if (d < 1e-9)
+            best = LineCase::ExactTie;
+        else if (d <= 1.0 / 256.0 + 1e-9 && best != LineCase::ExactTie)
+            best = LineCase::NearTie;
     }
     return best;
 }
@@ -429,9 +444,7 @@ public:
     /// Uniform double in [lo, hi).
     double uniform(double lo, double hi) { return lo + (hi - lo) * (double(g_()) / 4294967296.0); }
     /// A value on the 1/256 sub-pixel grid in [lo, hi).
-    double grid(double lo, double hi) {
-        return std::floor(uniform(lo, hi) * 256.0) / 256.0;
-    }
+    double grid(double lo, double hi) { return std::floor(uniform(lo, hi) * 256.0) / 256.0; }
     vec4 color(float alpha = 1.0f) {
         return vec4(float(uniformInt(0, 255)) / 255.0f, float(uniformInt(0, 255)) / 255.0f,
                     float(uniformInt(0, 255)) / 255.0f, alpha);
@@ -478,13 +491,14 @@ std::vector<WinVertex> randomTriangle(Rng& rng, int kind, int size) {
             break;
         }
         case 4:
-            for (auto& p : v) p = {rng.uniformInt(-2, size + 1) + 0.5, rng.uniformInt(-2, size + 1) + 0.5};
+            for (auto& p : v)
+                p = {rng.uniformInt(-2, size + 1) + 0.5, rng.uniformInt(-2, size + 1) + 0.5};
             break;
         default: {
             // A right angle with axis-aligned legs, corners on centres, corners or the grid.
             const int snapKind = rng.uniformInt(0, 2);
             auto coord = [&](double lo, double hi) {
-                return snapKind == 0 ? rng.uniformInt(int(lo), int(hi)) + 0.5
+                return snapKind == 0   ? rng.uniformInt(int(lo), int(hi)) + 0.5
                        : snapKind == 1 ? double(rng.uniformInt(int(lo), int(hi)))
                                        : rng.grid(lo, hi);
             };
@@ -523,9 +537,10 @@ TEST(MesaDiff, RandomTriangleCoverage) {
         tally.add(scene, r, maskExcuse(moved, Size));
     }
     tally.print();
-    std::printf("[info] %d of the triangles had zero area; excused pixels lie within %g px of an "
-                "edge Mesa clipped at the viewport\n",
-                degenerate, ClippedEdgeSlack);
+    std::printf(
+        "[info] %d of the triangles had zero area; excused pixels lie within %g px of an "
+        "edge Mesa clipped at the viewport\n",
+        degenerate, ClippedEdgeSlack);
     EXPECT_LE(tally.pixelsOver, long(e.tolerance));
 }
 
@@ -552,7 +567,8 @@ TEST(MesaDiff, SharedEdgeMeshes) {
                     x += 0.5 + rng.uniformInt(-1, 1) / 256.0;
                     y += 0.5 + rng.uniformInt(-1, 1) / 256.0;
                 }
-                if (kind != 2 && i % 2 == 1 && j % 3 == 1) x += rng.uniformInt(-2, 2), y += rng.uniformInt(-2, 2);
+                if (kind != 2 && i % 2 == 1 && j % 3 == 1)
+                    x += rng.uniformInt(-2, 2), y += rng.uniformInt(-2, 2);
                 grid[size_t(j) * size_t(n) + size_t(i)] = {x, y};
             }
         }
@@ -562,8 +578,10 @@ TEST(MesaDiff, SharedEdgeMeshes) {
             for (int i = 0; i + 1 < n; ++i) {
                 WinVertex a = at(i, j), b = at(i + 1, j), c = at(i, j + 1), d = at(i + 1, j + 1);
                 const bool flip = (i + j + m) % 2;  // alternate the diagonal
-                std::vector<WinVertex> t1 = flip ? std::vector<WinVertex>{a, b, d} : std::vector<WinVertex>{a, b, c};
-                std::vector<WinVertex> t2 = flip ? std::vector<WinVertex>{a, d, c} : std::vector<WinVertex>{b, d, c};
+                std::vector<WinVertex> t1 =
+                    flip ? std::vector<WinVertex>{a, b, d} : std::vector<WinVertex>{a, b, c};
+                std::vector<WinVertex> t2 =
+                    flip ? std::vector<WinVertex>{a, d, c} : std::vector<WinVertex>{b, d, c};
                 const vec4 c1 = rng.color(), c2 = rng.color();
                 for (auto& p : t1) p.color = c1;
                 for (auto& p : t2) p.color = c2;
@@ -586,9 +604,10 @@ TEST(MesaDiff, SharedEdgeMeshes) {
         Scene scene;
         scene.width = scene.height = Size;
         const WinVertex c{32.5, 32.5};
-        const int spokes[][2] = {{20, 0}, {20, 10}, {20, 20}, {10, 20}, {0, 20}, {-10, 20},
-                                 {-20, 20}, {-20, 10}, {-20, 0}, {-20, -10}, {-20, -20},
-                                 {-10, -20}, {0, -20}, {10, -20}, {20, -20}, {20, -10}};
+        const int spokes[][2] = {{20, 0},  {20, 10},   {20, 20},   {10, 20},
+                                 {0, 20},  {-10, 20},  {-20, 20},  {-20, 10},
+                                 {-20, 0}, {-20, -10}, {-20, -20}, {-10, -20},
+                                 {0, -20}, {10, -20},  {20, -20},  {20, -10}};
         std::vector<WinVertex> fan;
         for (int i = 0; i < 16; ++i) {
             const int* p = spokes[i];
@@ -621,15 +640,15 @@ TEST(MesaDiff, PixelCentreFillRule) {
     const Expectation e = expectation("pixel_centre_vertices", "pixels");
     constexpr int Size = 16;
     Tally tally("pixel_centre_vertices", 0);
-    const double pts[][2] = {{2.5, 2.5}, {12.5, 2.5}, {12.5, 12.5}, {2.5, 12.5}, {7.5, 2.5},
-                             {7.5, 12.5}, {2.5, 7.5}, {12.5, 7.5}, {7.5, 7.5}, {4.5, 10.5}};
+    const double pts[][2] = {{2.5, 2.5},  {12.5, 2.5}, {12.5, 12.5}, {2.5, 12.5}, {7.5, 2.5},
+                             {7.5, 12.5}, {2.5, 7.5},  {12.5, 7.5},  {7.5, 7.5},  {4.5, 10.5}};
     const int n = int(std::size(pts));
     for (int i = 0; i < n; ++i)
         for (int j = i + 1; j < n; ++j)
             for (int k = i + 1; k < n; ++k) {
                 if (j == k) continue;  // (i, j, k) and (i, k, j): both windings of each set
-                std::vector<WinVertex> v = {{pts[i][0], pts[i][1]}, {pts[j][0], pts[j][1]},
-                                            {pts[k][0], pts[k][1]}};
+                std::vector<WinVertex> v = {
+                    {pts[i][0], pts[i][1]}, {pts[j][0], pts[j][1]}, {pts[k][0], pts[k][1]}};
                 if (area2(v[0], v[1], v[2]) == 0.0) continue;
                 Scene scene;
                 scene.width = scene.height = Size;
@@ -651,8 +670,10 @@ struct DepthPlane {
     static DepthPlane of(const std::vector<WinVertex>& v) {
         const double a = area2(v[0], v[1], v[2]);
         DepthPlane p;
-        p.dzdx = ((v[1].z - v[0].z) * (v[2].y - v[0].y) - (v[2].z - v[0].z) * (v[1].y - v[0].y)) / a;
-        p.dzdy = ((v[1].x - v[0].x) * (v[2].z - v[0].z) - (v[2].x - v[0].x) * (v[1].z - v[0].z)) / a;
+        p.dzdx =
+            ((v[1].z - v[0].z) * (v[2].y - v[0].y) - (v[2].z - v[0].z) * (v[1].y - v[0].y)) / a;
+        p.dzdy =
+            ((v[1].x - v[0].x) * (v[2].z - v[0].z) - (v[2].x - v[0].x) * (v[1].z - v[0].z)) / a;
         p.z0 = v[0].z - p.dzdx * v[0].x - p.dzdy * v[0].y;
         return p;
     }
@@ -702,7 +723,8 @@ void depthTest(int bits) {
             planes.push_back(area2(v[0], v[1], v[2]) != 0.0 ? DepthPlane::of(v) : DepthPlane{});
             SceneDraw d = drawOf(Topology::Triangles, v, Size, Size);
             d.depthTest = true;
-            d.depthFunc = greater ? CompareFunc::Greater : (s % 2 ? CompareFunc::LessEqual : CompareFunc::Less);
+            d.depthFunc = greater ? CompareFunc::Greater
+                                  : (s % 2 ? CompareFunc::LessEqual : CompareFunc::Less);
             scene.draws.push_back(d);
         }
         Rendered r;
@@ -719,7 +741,8 @@ void depthTest(int bits) {
             for (int y = 0; y < Size; ++y)
                 for (int x = 0; x < Size; ++x)
                     if (sr->pixel(x, y)[3]) {
-                        const double exact = std::clamp(planes[t].at(x + 0.5, y + 0.5), 0.0, 1.0) * maxKey;
+                        const double exact =
+                            std::clamp(planes[t].at(x + 0.5, y + 0.5), 0.0, 1.0) * maxKey;
                         softglOffExact += std::abs(double(sr->depthAt(x, y)) - exact) > 1.0;
                     }
             solo.push_back(std::move(*sr));
@@ -728,7 +751,8 @@ void depthTest(int bits) {
         auto allowed = [&](int x, int y) {
             double a = 0.0;
             for (size_t t = 0; t < solo.size(); ++t)
-                if (solo[t].pixel(x, y)[3]) a = std::max(a, planes[t].mesaFloatError(bits, Size, Size));
+                if (solo[t].pixel(x, y)[3])
+                    a = std::max(a, planes[t].mesaFloatError(bits, Size, Size));
             return a;
         };
         // A pixel's colour may differ where two triangles covering it are closer than the
@@ -738,7 +762,8 @@ void depthTest(int bits) {
             for (size_t a = 0; a < solo.size(); ++a)
                 for (size_t b = a + 1; b < solo.size(); ++b)
                     if (solo[a].pixel(x, y)[3] && solo[b].pixel(x, y)[3]) {
-                        const double gap = std::abs(double(solo[a].depthAt(x, y)) - double(solo[b].depthAt(x, y)));
+                        const double gap =
+                            std::abs(double(solo[a].depthAt(x, y)) - double(solo[b].depthAt(x, y)));
                         if (gap <= eColor.tolerance + planes[a].mesaFloatError(bits, Size, Size) +
                                        planes[b].mesaFloatError(bits, Size, Size))
                             return true;
@@ -751,7 +776,8 @@ void depthTest(int bits) {
                 const uint32_t a = r.mesa.depthAt(x, y), b = r.softgl.depthAt(x, y);
                 const uint32_t d = a > b ? a - b : b - a;
                 // At an excused pixel the two may hold different triangles' depths.
-                const double limit = eBuffer.tolerance + allowed(x, y) + (excused(x, y) ? eColor.tolerance + 2 * allowed(x, y) : 0.0);
+                const double limit = eBuffer.tolerance + allowed(x, y) +
+                                     (excused(x, y) ? eColor.tolerance + 2 * allowed(x, y) : 0.0);
                 maxBufferDiff = std::max(maxBufferDiff, d);
                 ++hist[std::min<size_t>(d, 3)];
                 worstRatio = std::max(worstRatio, double(d) / limit);
@@ -759,11 +785,12 @@ void depthTest(int bits) {
             }
     }
     tally.print();
-    std::printf("[result] %s_buffer: |mesa - softgl| 0: %ld px, 1: %ld, 2: %ld, more: %ld (max %u); "
-                "worst difference / allowed = %.2f; %ld pixels over; softgl off the exact plane by "
-                "more than 1 unit at %ld pixels\n",
-                prefix.c_str(), hist[0], hist[1], hist[2], hist[3], maxBufferDiff, worstRatio,
-                bufferOver, softglOffExact);
+    std::printf(
+        "[result] %s_buffer: |mesa - softgl| 0: %ld px, 1: %ld, 2: %ld, more: %ld (max %u); "
+        "worst difference / allowed = %.2f; %ld pixels over; softgl off the exact plane by "
+        "more than 1 unit at %ld pixels\n",
+        prefix.c_str(), hist[0], hist[1], hist[2], hist[3], maxBufferDiff, worstRatio, bufferOver,
+        softglOffExact);
     EXPECT_EQ(tally.pixelsOver, 0);
     EXPECT_EQ(bufferOver, 0);
     EXPECT_EQ(softglOffExact, 0);
@@ -813,9 +840,10 @@ void polygonOffsetTest(int bits) {
                 }
             }
     }
-    std::printf("[result] polygon offset, %d bits: slope term max |mesa - softgl| %d units; units "
-                "term max |(mesa - softgl) - units| %d units\n",
-                bits, maxSlope, maxUnits);
+    std::printf(
+        "[result] polygon offset, %d bits: slope term max |mesa - softgl| %d units; units "
+        "term max |(mesa - softgl) - units| %d units\n",
+        bits, maxSlope, maxUnits);
     EXPECT_EQ(slopeOver, 0);
     EXPECT_EQ(unitsOver, 0);
 }
@@ -862,10 +890,12 @@ TEST(MesaDiff, PerspectiveTriangles) {
         d.clipFromEye = proj;
         for (int k = 0; k < 3; ++k) {
             const float z = -float(rng.uniform(1.2, 30.0));
-            const float x = float(rng.uniform(-1.3, 1.3)) * -z, y = float(rng.uniform(-1.3, 1.3)) * -z;
+            const float x = float(rng.uniform(-1.3, 1.3)) * -z,
+                        y = float(rng.uniform(-1.3, 1.3)) * -z;
             d.vertices.push_back({vec4(x, y, z, 1.0f), rng.color()});
         }
-        if (i % 5 == 4) d.vertices[0].position = vec4(0.3f, -0.2f, -0.5f, 1.0f);  // before the near plane
+        if (i % 5 == 4)
+            d.vertices[0].position = vec4(0.3f, -0.2f, -0.5f, 1.0f);  // before the near plane
         Scene scene;
         scene.width = scene.height = Size;
         scene.draws.push_back(d);
@@ -882,9 +912,10 @@ TEST(MesaDiff, PerspectiveTriangles) {
         tally.add(scene, r, maskExcuse(nearEdge, Size));
     }
     tally.print();
-    std::printf("[result] perspective_coverage: %ld pixels covered by one renderer only within %g px "
-                "of an edge, %ld elsewhere\n",
-                coverageNear, ClippedEdgeSlack, coverageFar);
+    std::printf(
+        "[result] perspective_coverage: %ld pixels covered by one renderer only within %g px "
+        "of an edge, %ld elsewhere\n",
+        coverageNear, ClippedEdgeSlack, coverageFar);
     EXPECT_LE(coverageFar, long(eCover.tolerance));
     EXPECT_EQ(tally.pixelsOver, 0);  // colour, where both cover the pixel
 }
@@ -906,7 +937,8 @@ TEST(MesaDiff, AlphaBlending) {
             for (int cx = 0; cx < Size / Cell; ++cx) {
                 const vec4 col = rng.color();
                 const double x0 = cx * Cell, y0 = cy * Cell, x1 = x0 + Cell, y1 = y0 + Cell;
-                for (const auto& [x, y] : {std::pair{x0, y0}, {x1, y0}, {x1, y1}, {x0, y0}, {x1, y1}, {x0, y1}})
+                for (const auto& [x, y] :
+                     {std::pair{x0, y0}, {x1, y0}, {x1, y1}, {x0, y0}, {x1, y1}, {x0, y1}})
                     bg.push_back({x, y, 0.5, col});
             }
         scene.draws.push_back(drawOf(Topology::Triangles, bg, Size, Size));
@@ -926,7 +958,8 @@ TEST(MesaDiff, AlphaBlending) {
             for (int x = 0; x < Size; ++x) {
                 int m = 0;
                 for (int k = 0; k < 4; ++k)
-                    m = std::max(m, std::abs(int(r.mesa.pixel(x, y)[k]) - int(r.softgl.pixel(x, y)[k])));
+                    m = std::max(
+                        m, std::abs(int(r.mesa.pixel(x, y)[k]) - int(r.softgl.pixel(x, y)[k])));
                 if (m) ++hist[size_t(std::min(m, 2))];
             }
         tally.add(scene, r);
@@ -946,7 +979,8 @@ TEST(MesaDiff, Points) {
     constexpr int Size = 128, Cell = 8;
     Rng rng(555);
     Tally tally("points", 0);
-    const float sizes[] = {1.0f, 1.2f, 1.5f, 1.7f, 2.0f, 2.5f, 2.7f, 3.0f, 3.5f, 3.99f, 4.0f, -1.0f};
+    const float sizes[] = {1.0f, 1.2f, 1.5f, 1.7f,  2.0f, 2.5f,
+                           2.7f, 3.0f, 3.5f, 3.99f, 4.0f, -1.0f};
     for (float size : sizes) {
         for (int pass = 0; pass < 2; ++pass) {
             Scene scene;
@@ -966,7 +1000,8 @@ TEST(MesaDiff, Points) {
                     } else if (kind == 2) {
                         dx = rng.grid(-1.5, 1.5), dy = rng.grid(-1.5, 1.5);
                     } else {
-                        dx = rng.grid(-1.5, 1.5) + 0.5 / 256.0, dy = rng.grid(-1.5, 1.5) + 0.5 / 256.0;
+                        dx = rng.grid(-1.5, 1.5) + 0.5 / 256.0,
+                        dy = rng.grid(-1.5, 1.5) + 0.5 / 256.0;
                     }
                     pts.push_back({ox + dx, oy + dy, 0.5, rng.color()});
                 }
@@ -980,10 +1015,11 @@ TEST(MesaDiff, Points) {
             const Comparison c = compare(r.mesa, r.softgl, 0);
             for (const PixelDiff& pd : c.over) {
                 const WinVertex& p = pts[size_t(pd.y / Cell) * (Size / Cell) + size_t(pd.x / Cell)];
-                std::printf("  pixel (%d,%d) belongs to the point at (%.6f, %.6f) size %g: mesa %s "
-                            "softgl %s\n",
-                            pd.x, pd.y, p.x, p.y, d.pointSize, rgbaString(r.mesa.pixel(pd.x, pd.y)).c_str(),
-                            rgbaString(r.softgl.pixel(pd.x, pd.y)).c_str());
+                std::printf(
+                    "  pixel (%d,%d) belongs to the point at (%.6f, %.6f) size %g: mesa %s "
+                    "softgl %s\n",
+                    pd.x, pd.y, p.x, p.y, d.pointSize, rgbaString(r.mesa.pixel(pd.x, pd.y)).c_str(),
+                    rgbaString(r.softgl.pixel(pd.x, pd.y)).c_str());
             }
         }
     }
@@ -998,9 +1034,10 @@ struct LineDiffs {
     long unexplained() const { return byCase[int(LineCase::Unexplained)]; }
     long total() const { return byCase[0] + byCase[1] + byCase[2] + byCase[3]; }
     std::string summary() const {
-        return stringPrintf("%ld px (%ld Mesa only, %ld softgl only): end %ld, exact tie %ld, "
-                            "near tie %ld, unexplained %ld",
-                            total(), mesaOnly, softglOnly, byCase[0], byCase[1], byCase[2], byCase[3]);
+        return stringPrintf(
+            "%ld px (%ld Mesa only, %ld softgl only): end %ld, exact tie %ld, "
+            "near tie %ld, unexplained %ld",
+            total(), mesaOnly, softglOnly, byCase[0], byCase[1], byCase[2], byCase[3]);
     }
 };
 
@@ -1024,7 +1061,8 @@ std::string linePicture(const Rendered& r) {
     for (int y = 0; y < r.mesa.height; ++y)
         for (int x = 0; x < r.mesa.width; ++x)
             if (r.mesa.pixel(x, y)[3] || r.softgl.pixel(x, y)[3])
-                x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+                x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y),
+                y1 = std::max(y1, y);
     std::string pic;
     for (int y = y1; y >= y0; --y) {
         pic += stringPrintf("  %2d ", y);
@@ -1051,7 +1089,9 @@ void lineTest(float width, const std::string& name) {
         for (double& c : a) {
             const int kind = rng.uniformInt(0, 2);
             const int base = rng.uniformInt(4, 27);
-            c = kind == 0 ? base + 0.5 : kind == 1 ? double(base) : base + rng.uniformInt(0, 255) / 256.0;
+            c = kind == 0   ? base + 0.5
+                : kind == 1 ? double(base)
+                            : base + rng.uniformInt(0, 255) / 256.0;
         }
         if (i % 10 == 0) a[3] = a[1];
         if (i % 10 == 1) a[2] = a[0];
@@ -1103,7 +1143,8 @@ TEST(MesaDiff, CullAndFrontFace) {
     constexpr int Size = 64;
     Rng rng(8080);
     Tally tally("cull_front_face", 0);
-    const CullMode culls[] = {CullMode::None, CullMode::Front, CullMode::Back, CullMode::FrontAndBack};
+    const CullMode culls[] = {CullMode::None, CullMode::Front, CullMode::Back,
+                              CullMode::FrontAndBack};
     for (CullMode cull : culls)
         for (FrontFace ff : {FrontFace::CCW, FrontFace::CW}) {
             Scene scene;
@@ -1150,7 +1191,8 @@ TEST(MesaDiff, Scissor) {
         scene.draws.push_back(d);
         // Points on top, scissored in every other scene.
         std::vector<WinVertex> pts;
-        for (int p = 0; p < 20; ++p) pts.push_back({rng.grid(0, Size), rng.grid(0, Size), 0.5, rng.color()});
+        for (int p = 0; p < 20; ++p)
+            pts.push_back({rng.grid(0, Size), rng.grid(0, Size), 0.5, rng.color()});
         SceneDraw dp = drawOf(Topology::Points, pts, Size, Size);
         dp.pointSize = 3.0f;
         dp.scissorTest = s % 2 == 0;
@@ -1198,7 +1240,8 @@ TEST(MesaDiff, PolygonModeLine) {
         if (!front && backPoints) {
             direct.draws[0] = drawOf(Topology::Points, v, Size, Size);
         } else {
-            direct.draws[0] = drawOf(Topology::Lines, {v[0], v[1], v[1], v[2], v[2], v[0]}, Size, Size);
+            direct.draws[0] =
+                drawOf(Topology::Lines, {v[0], v[1], v[1], v[2], v[2], v[0]}, Size, Size);
         }
         Rendered r, rd;
         if (!renderBoth(scene, r) || !renderBoth(direct, rd)) return;
@@ -1207,7 +1250,8 @@ TEST(MesaDiff, PolygonModeLine) {
         softglSelf += compare(r.softgl, rd.softgl, 0).pixelsOver;
         std::vector<Segment> segs;
         for (int k = 0; k < 3; ++k)
-            segs.push_back({v[size_t(k)].x, v[size_t(k)].y, v[size_t((k + 1) % 3)].x, v[size_t((k + 1) % 3)].y, 1.0f});
+            segs.push_back({v[size_t(k)].x, v[size_t(k)].y, v[size_t((k + 1) % 3)].x,
+                            v[size_t((k + 1) % 3)].y, 1.0f});
         if (!front && backPoints) segs.clear();  // points must match exactly
         LineDiffs one;
         diffLines(r, segs, one);
@@ -1215,15 +1259,16 @@ TEST(MesaDiff, PolygonModeLine) {
         cross.mesaOnly += one.mesaOnly;
         cross.softglOnly += one.softglOnly;
         if (one.unexplained() && !saved) {
-            std::printf("polygon_mode_line: unexplained difference\n%s\n%s", describeScene(scene).c_str(),
-                        linePicture(r).c_str());
+            std::printf("polygon_mode_line: unexplained difference\n%s\n%s",
+                        describeScene(scene).c_str(), linePicture(r).c_str());
             saveImages("polygon_mode_line", r, 0, {});
             saved = true;
         }
     }
-    std::printf("[result] polygon_mode_line: %d scenes; polygon mode vs the same edges as GL_LINES: "
-                "Mesa %ld px differ, softgl %ld px; Mesa vs softgl: %s\n",
-                scenes, mesaSelf, softglSelf, cross.summary().c_str());
+    std::printf(
+        "[result] polygon_mode_line: %d scenes; polygon mode vs the same edges as GL_LINES: "
+        "Mesa %ld px differ, softgl %ld px; Mesa vs softgl: %s\n",
+        scenes, mesaSelf, softglSelf, cross.summary().c_str());
     EXPECT_LE(mesaSelf, long(eSelf.tolerance));
     EXPECT_LE(softglSelf, long(eSelf.tolerance));
     EXPECT_EQ(cross.unexplained(), 0);

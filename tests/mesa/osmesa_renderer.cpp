@@ -136,9 +136,10 @@ OsMesaRenderer::~OsMesaRenderer() {
 
 Result<osmesa_context*> OsMesaRenderer::contextFor(int depthBits) {
     if (depthBits != 0 && depthBits != 16 && depthBits != 24)
-        return Error(stringPrintf("depthBits %d: only 0, 16 and 24 are compared with Mesa "
-                                  "(Mesa turns a 32-bit request into 24 bits)",
-                                  depthBits));
+        return Error(
+            stringPrintf("depthBits %d: only 0, 16 and 24 are compared with Mesa "
+                         "(Mesa turns a 32-bit request into 24 bits)",
+                         depthBits));
     auto it = contexts_.find(depthBits);
     if (it != contexts_.end()) return it->second;
     OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, depthBits, 0, 0, nullptr);
@@ -209,8 +210,8 @@ Result<RenderResult> OsMesaRenderer::render(const Scene& scene) {
         GLint bits = 0;
         glGetIntegerv(GL_DEPTH_BITS, &bits);
         if (bits != scene.depthBits)
-            return Error(stringPrintf("asked OSMesa for %d depth bits, got %d", scene.depthBits,
-                                      int(bits)));
+            return Error(
+                stringPrintf("asked OSMesa for %d depth bits, got %d", scene.depthBits, int(bits)));
         r.depth.resize(z.size());
         for (size_t i = 0; i < z.size(); ++i) r.depth[i] = z[i] >> (32 - scene.depthBits);
     }

@@ -74,7 +74,8 @@ Result<RenderResult> SoftglRenderer::render(const Scene& scene) {
     for (int y = 0; y < r.height; ++y)
         for (int x = 0; x < r.width; ++x)
             for (int k = 0; k < 4; ++k)
-                r.rgba[(size_t(y) * size_t(r.width) + size_t(x)) * 4 + size_t(k)] = fb.color(x, y)[k];
+                r.rgba[(size_t(y) * size_t(r.width) + size_t(x)) * 4 + size_t(k)] =
+                    fb.color(x, y)[k];
     if (format != DepthFormat::None) {
         r.depth.resize(size_t(r.width) * size_t(r.height));
         for (int y = 0; y < r.height; ++y)
