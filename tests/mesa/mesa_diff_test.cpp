@@ -460,7 +460,7 @@ double area2(const WinVertex& a, const WinVertex& b, const WinVertex& c) {
 
 // A random triangle on the 1/256 grid of a size x size framebuffer, of kind `kind`
 // (0 ordinary, 1 tiny, 2 huge, 3 sliver, 4 pixel-centre vertices, 5 axis-aligned edges,
-// 6 inside the viewport), in random winding.
+// 6 inside the viewport, 7 snapping ties), in random winding.
 std::vector<WinVertex> randomTriangle(Rng& rng, int kind, int size) {
     const double s = size;
     std::vector<WinVertex> v(3);
@@ -470,6 +470,10 @@ std::vector<WinVertex> randomTriangle(Rng& rng, int kind, int size) {
             break;
         case 6:
             for (auto& p : v) p = {rng.grid(0, s), rng.grid(0, s)};
+            break;
+        case 7:
+            // Halfway between sub-pixel steps: both snap ties to even.
+            for (auto& p : v) p = {rng.grid(0, s) + 0.5 / 256.0, rng.grid(0, s) + 0.5 / 256.0};
             break;
         case 1: {
             const double cx = rng.grid(2, s - 2), cy = rng.grid(2, s - 2);
@@ -525,8 +529,8 @@ TEST(MesaDiff, RandomTriangleCoverage) {
     Rng rng(20240611);
     Tally tally("triangle_coverage", 0);
     int degenerate = 0;
-    for (int i = 0; i < 420; ++i) {
-        const std::vector<WinVertex> v = randomTriangle(rng, i % 6, Size);
+    for (int i = 0; i < 480; ++i) {
+        const std::vector<WinVertex> v = randomTriangle(rng, i % 8, Size);
         if (area2(v[0], v[1], v[2]) == 0.0) ++degenerate;
         Scene scene;
         scene.width = scene.height = Size;
@@ -952,8 +956,6 @@ TEST(MesaDiff, AlphaBlending) {
         scene.draws.push_back(d);
         Rendered r;
         if (!renderBoth(scene, r)) return;
-        const Comparison c = compare(r.mesa, r.softgl, 0);
-        (void)c;
         for (int y = 0; y < Size; ++y)
             for (int x = 0; x < Size; ++x) {
                 int m = 0;
