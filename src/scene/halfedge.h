@@ -111,6 +111,9 @@ class HalfedgeMesh {
     bool isBoundaryHalfedge(int h) const { return halfedges_[size_t(h)].face < 0; }
 
     // ---- Vertex one-ring (needs boundariesReady()) ----
+    // The walk is h -> opposite(h).next, starting at vertex.halfedge. At a non-manifold
+    // vertex (several fans meeting at one point, which addFace does not reject) it covers
+    // only the fan of vertex.halfedge, as in halfedge.js.
     std::vector<int> outgoingHalfedges(int v) const;
     std::vector<int> incomingHalfedges(int v) const;
     /// The vertices at the other end of the outgoing half-edges.
