@@ -324,8 +324,11 @@ Result<Mesh> parseOff(std::string_view text, const std::string& name) {
             vec4 c(1.0f);
             if (nc == 3 || nc == 4) {
                 c = vec4(x[fixed], x[fixed + 1], x[fixed + 2], nc == 4 ? x[fixed + 3] : 1.0f);
-                // Integer colours are 0..255.
-                if (c.x > 1.0f || c.y > 1.0f || c.z > 1.0f || c.w > 1.0f) c = c / 255.0f;
+                // Integer colours are 0..255; a missing alpha stays opaque.
+                if (c.x > 1.0f || c.y > 1.0f || c.z > 1.0f || c.w > 1.0f) {
+                    c = c / 255.0f;
+                    if (nc == 3) c.w = 1.0f;
+                }
             } else if (nc > 1) {
                 return Error(at(tok[fixed]),
                              stringPrintf("vertex %lld: expected 3 or 4 colour components, "
