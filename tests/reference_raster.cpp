@@ -195,6 +195,29 @@ std::vector<Fragment> rasterClipTriangle(const dvec4 (&v)[3], const ViewTransfor
     return out;
 }
 
+bool castClipTriangle(const dvec4 (&v)[3], const ViewTransform& view, double x, double y,
+                      double& z) {
+    const Viewport& vp = view.viewport;
+    // Window to NDC, inverting GL 4.6 §13.8.1.
+    const double xn = (x - (vp.x + vp.width * 0.5)) / (vp.width * 0.5);
+    const double yn = (y - (vp.y + vp.height * 0.5)) / (vp.height * 0.5);
+    // sum_i l_i (v_i.x - xn v_i.w) = 0 and sum_i l_i (v_i.y - yn v_i.w) = 0.
+    const dvec3 r0(v[0].x - xn * v[0].w, v[1].x - xn * v[1].w, v[2].x - xn * v[2].w);
+    const dvec3 r1(v[0].y - yn * v[0].w, v[1].y - yn * v[1].w, v[2].y - yn * v[2].w);
+    const dvec3 n = cross(r0, r1);
+    const bool allPos = n.x >= 0 && n.y >= 0 && n.z >= 0, allNeg = n.x <= 0 && n.y <= 0 && n.z <= 0;
+    const double sum = n.x + n.y + n.z;
+    if (!(allPos || allNeg) || sum == 0.0 || !std::isfinite(sum)) return false;
+    // Barycentrics summing to 1; scale each term separately so nothing overflows.
+    const dvec3 l(n.x / sum, n.y / sum, n.z / sum);
+    const dvec4 p = v[0] * l.x + v[1] * l.y + v[2] * l.z;
+    if (!(p.w > 0.0)) return false;
+    const double zMin = view.clipDepth == ClipDepth::NegativeOneToOne ? -p.w : 0.0;
+    if (!(p.z >= zMin && p.z <= p.w)) return false;
+    z = toWindow(p, view).z;
+    return true;
+}
+
 bool depthKeyMatches(DepthFormat f, uint32_t key, double zRef) {
     return key >= depthToKey(f, zRef - KeySlack) && key <= depthToKey(f, zRef + KeySlack);
 }

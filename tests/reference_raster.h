@@ -107,6 +107,18 @@ std::vector<Fragment> rasterClipTriangle(const dvec4 (&v)[3], const ViewTransfor
 constexpr double KeySlack = 1e-12;
 bool depthKeyMatches(DepthFormat f, uint32_t key, double zRef);
 
+/// The clip-space triangle seen through one window point (x, y), pixels: the point of the
+/// triangle on that pixel's line of sight, found without clipping or dividing vertices. The
+/// line of sight is every clip point with x = xn w, y = yn w; on the triangle's plane that
+/// fixes the barycentrics up to scale as the null vector of a 2 x 3 system (a cross product of
+/// two rows). The point is seen when the barycentrics have one sign, w > 0, and z lies in the
+/// depth range. Clipping a polygon interpolates between its vertices, which loses everything
+/// when two vertices are 1e30 and the screen is near 0; this never forms such points, so it is
+/// the reference for huge coordinates. Returns false when nothing is seen; else `z` is the
+/// window depth.
+bool castClipTriangle(const dvec4 (&v)[3], const ViewTransform& view, double x, double y,
+                      double& z);
+
 /// GL's depth comparison `fragment OP stored` on stored keys, written from the GL table.
 bool depthPasses(CompareFunc f, uint32_t fragmentKey, uint32_t storedKey);
 

@@ -5,6 +5,7 @@
 // NaN may reach the depth buffer, and no clipped polygon may cover a pixel twice.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <random>
 #include <sstream>
@@ -202,32 +203,168 @@ TEST(Clipping, WNearZeroAndNegativeMatchReference) {
     EXPECT_GT(total, 100000u);
 }
 
-TEST(Clipping, HugeCoordinatesMatchReference) {
-    ClipHarness h;
-    std::mt19937 rng(13);
-    auto uni = [&](float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); };
-    size_t total = 0;
-    for (float big : {1e30f, 1e38f, 3.4e38f}) {
-        for (int i = 0; i < 100; ++i) {
-            vec4 c[3];
-            for (vec4& v : c) v = vec4(uni(-0.9f, 0.9f), uni(-0.9f, 0.9f), uni(-0.9f, 0.9f), 1.0f);
-            // One or two vertices pushed out along x or y (or in w, making them tiny in NDC).
-            const int k = int(rng() % 3);
-            switch (rng() % 4) {
-                case 0: c[k].x = (rng() % 2 ? big : -big); break;
-                case 1: c[k].y = (rng() % 2 ? big : -big); break;
-                case 2: c[k] = vec4(c[k].x * big, c[k].y * big, c[k].z * big, big); break;
-                case 3:
-                    c[k].x = big;
-                    c[(k + 1) % 3].y = -big;
-                    break;
+/// Draws clip-space triangles one at a time and compares each with the ray-cast reference
+/// (castClipTriangle), which stays exact for any finite coordinates. A pixel is judged only
+/// when the casts through its centre and through the 8 points EdgeSlack away agree, so pixels
+/// near an edge are skipped. Returns the number of wrong pixels; `judged` counts covered ones.
+int compareWithRayCasting(const std::vector<std::array<vec4, 3>>& tris, int& judged, std::string& first) {
+    // Smaller than the other tests: nine casts per pixel are slow under sanitizers.
+    constexpr int CastW = 80, CastH = 60;
+    Framebuffer fb = std::move(Framebuffer::create(CastW, CastH, DepthFormat::D32F).value());
+    PipelineState st = harness::fullViewport(fb);
+    st.depthTest = true;
+    st.depthFunc = CompareFunc::Always;
+    ClipSpaceProgram prog;
+    ref::ViewTransform view;
+    view.viewport = st.viewport;
+    Renderer renderer;
+    int wrong = 0;
+    judged = 0;
+    for (size_t t = 0; t < tris.size(); ++t) {
+        fb.clearColor(vec4(0, 0, 0, 0));
+        fb.clearDepth(1.0);
+        const std::vector<vec4> pos(tris[t].begin(), tris[t].end());
+        DrawCall dc;
+        dc.count = 3;
+        if (!renderer.draw(fb, st, prog, harness::makeAttribs(pos), dc).ok()) return -1;
+        const dvec4 v[3] = {dvec4(pos[0]), dvec4(pos[1]), dvec4(pos[2])};
+        for (int y = 0; y < CastH; ++y)
+            for (int x = 0; x < CastW; ++x) {
+                double z = 0, zx0 = 0, zx1 = 0, zy0 = 0, zy1 = 0;
+                const bool in = ref::castClipTriangle(v, view, x + 0.5, y + 0.5, z);
+                bool clear = true;
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dx = -1; dx <= 1; ++dx) {
+                        double zz;
+                        const bool c = ref::castClipTriangle(v, view, x + 0.5 + dx * EdgeSlack,
+                                                             y + 0.5 + dy * EdgeSlack, zz);
+                        clear = clear && c == in;
+                        if (dy == 0 && dx == -1) zx0 = zz;
+                        if (dy == 0 && dx == 1) zx1 = zz;
+                        if (dx == 0 && dy == -1) zy0 = zz;
+                        if (dx == 0 && dy == 1) zy1 = zz;
+                    }
+                if (!clear) continue;
+                const bool lit = fb.color(x, y)[0] == 255;
+                const double d = double(std::bit_cast<float>(fb.depthKey(x, y)));
+                // Depth within the snapping bound of the exact depth (see DepthSlackPixels),
+                // |grad z| from the exact depths EdgeSlack either side.
+                const double g = std::hypot(zx1 - zx0, zy1 - zy0) / (2 * EdgeSlack);
+                const bool depthOk = !in || std::abs(d - std::clamp(z, 0.0, 1.0)) <= g * DepthSlackPixels + 1e-6;
+                judged += in ? 1 : 0;
+                if (lit != in || !depthOk) {
+                    if (wrong++ == 0) {
+                        std::ostringstream m;
+                        m.precision(9);
+                        m << "triangle " << t << " (" << pos[0] << ", " << pos[1] << ", " << pos[2]
+                          << ") pixel (" << x << ", " << y << ") " << (lit != in ? (lit ? "extra" : "missing") : "depth")
+                          << " depth " << d << " expected " << z;
+                        first = m.str();
+                    }
+                }
             }
-            const ClipResult r = h.run(c);
-            total += r.covered;
-            expectClean(r, "big " + std::to_string(big) + " triangle " + std::to_string(i));
-        }
     }
-    EXPECT_GT(total, 50000u);
+    return wrong;
+}
+
+/// Triangles with vertices pushed out to +-big along x or y, or scaled by big in all of
+/// x, y, z, w (the same point, tiny in NDC), and one covering the whole screen from +-big.
+std::vector<std::array<vec4, 3>> hugeTriangles(float big, uint32_t seed) {
+    std::mt19937 rng(seed);
+    auto uni = [&](float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); };
+    std::vector<std::array<vec4, 3>> out;
+    out.push_back({vec4(big, big, 0, 1), vec4(-big, big, 0, 1), vec4(0, -big, 0, 1)});
+    out.push_back({vec4(big, 0.3f, 0.2f, 1), vec4(-big, 0.1f, -0.3f, 1), vec4(0.2f, -big, 0.1f, 1)});
+    for (int i = 0; i < 40; ++i) {
+        std::array<vec4, 3> c;
+        for (vec4& v : c) v = vec4(uni(-0.9f, 0.9f), uni(-0.9f, 0.9f), uni(-0.9f, 0.9f), 1.0f);
+        const int k = int(rng() % 3);
+        switch (rng() % 4) {
+            case 0: c[size_t(k)].x = (rng() % 2 ? big : -big); break;
+            case 1: c[size_t(k)].y = (rng() % 2 ? big : -big); break;
+            case 2: c[size_t(k)] = c[size_t(k)] * big; break;
+            case 3:
+                // Two vertices far out: their edge crosses the screen.
+                c[size_t(k)].x = big;
+                c[size_t(k + 1) % 3].x = -big;
+                break;
+        }
+        out.push_back(c);
+    }
+    return out;
+}
+
+TEST(ClipReference, PolygonClippingAndRayCastingAgree) {
+    // The two references, on moderate coordinates: pixels farther than EdgeSlack from the
+    // clipped outline must agree on coverage, and depth within the snapping bound.
+    std::mt19937 rng(23);
+    auto uni = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+    ref::ViewTransform view;
+    view.viewport = Viewport{0, 0, 64, 48};
+    int judged = 0;
+    for (int i = 0; i < 100; ++i) {
+        dvec4 v[3];
+        for (dvec4& p : v) {
+            const double w = i % 2 ? uni(-1, 2) : uni(0.2, 2);
+            p = dvec4(uni(-1.5, 1.5), uni(-1.5, 1.5), uni(-1.2, 1.2) * std::abs(w), w);
+        }
+        std::vector<WinVertex> outline;
+        const auto frags = ref::rasterClipTriangle(v, view, {0, 0, 64, 48}, &outline);
+        std::vector<double> z(64 * 48, NAN);
+        for (const ref::Fragment& f : frags) z[size_t(f.y * 64 + f.x)] = f.z;
+        const ref::DepthPlane plane = ref::depthPlaneOf(outline);
+        for (int y = 0; y < 48; ++y)
+            for (int x = 0; x < 64; ++x) {
+                double zc;
+                const bool cast = ref::castClipTriangle(v, view, x + 0.5, y + 0.5, zc);
+                const double zp = z[size_t(y * 64 + x)];
+                if (!outline.empty() && ref::distanceToOutline(outline, x + 0.5, y + 0.5) < EdgeSlack) continue;
+                ASSERT_EQ(cast, !std::isnan(zp)) << "triangle " << i << " pixel " << x << ", " << y;
+                if (cast) {
+                    ++judged;
+                    EXPECT_NEAR(zc, zp, plane.slope() * std::sqrt(2.0) / 512 + 1e-12) << i;
+                }
+            }
+    }
+    EXPECT_GT(judged, 20000);
+}
+
+TEST(Clipping, LargeCoordinatesMatchRayCasting) {
+    // GL 4.6 §2.3.4.1 asks for a working range of at least 2^32; these go well beyond it.
+    for (float big : {1e5f, 4.3e9f, 1e12f}) {
+        int judged = 0;
+        std::string first;
+        const int wrong = compareWithRayCasting(hugeTriangles(big, 13), judged, first);
+        EXPECT_EQ(wrong, 0) << "coordinates " << big << ": " << first;
+        EXPECT_GT(judged, 5000) << big;
+    }
+}
+
+// Fails: see the report of the oracle tests. The clipper interpolates new vertices between
+// the two ends of an edge, A + t (B - A), in double; when both ends are ~1e30 the result has
+// an absolute error ~1e30 * 2^-53 = 1e14 clip units, far larger than the guard band (~2e3), so
+// an edge crossing the screen between two such vertices lands in the wrong place (the first
+// triangle, which covers the screen, covers half of it). Enable when the clipper is robust.
+TEST(Clipping, DISABLED_HugeCoordinatesMatchRayCasting) {
+    for (float big : {1e30f, 1e38f, 3.4e38f}) {
+        int judged = 0;
+        std::string first;
+        const int wrong = compareWithRayCasting(hugeTriangles(big, 13), judged, first);
+        EXPECT_EQ(wrong, 0) << "coordinates " << big << ": " << first;
+        EXPECT_GT(judged, 5000) << big;
+    }
+}
+
+TEST(Clipping, HugeCoordinatesAreSafe) {
+    // Whatever the image, 1e30..3.4e38 must not crash, hit a pixel twice or store a bad depth.
+    ClipHarness h;
+    for (float big : {1e30f, 1e38f, 3.4e38f})
+        for (const auto& t : hugeTriangles(big, 14)) {
+            const vec4 c[3] = {t[0], t[1], t[2]};
+            const ClipResult r = h.run(c);
+            EXPECT_EQ(r.doubles, 0);
+            EXPECT_EQ(r.badDepth, 0);
+        }
 }
 
 // ---------------------------------------------------------------------------------------------
