@@ -72,12 +72,19 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
     vp.depthNear = std::clamp(vp.depthNear, 0.0f, 1.0f);
     vp.depthFar = std::clamp(vp.depthFar, 0.0f, 1.0f);
     if (vp.width == 0 || vp.height == 0) return stats;
+    // x + width - 1 in 64 bits: a viewport or scissor near INT_MAX must not overflow int.
+    auto rectOf = [](int x, int y, int width, int height) {
+        auto last = [](int o, int n) {
+            return int(std::clamp<int64_t>(int64_t(o) + n - 1, std::numeric_limits<int>::min(),
+                                           std::numeric_limits<int>::max()));
+        };
+        return PixelRect{x, y, last(x, width), last(y, height)};
+    };
     PixelRect clip{0, 0, fb.width() - 1, fb.height() - 1};
-    clip = intersect(clip, PixelRect{vp.x, vp.y, vp.x + vp.width - 1, vp.y + vp.height - 1});
+    clip = intersect(clip, rectOf(vp.x, vp.y, vp.width, vp.height));
     if (state.scissorTest)
-        clip = intersect(clip, PixelRect{state.scissor.x, state.scissor.y,
-                                         state.scissor.x + state.scissor.width - 1,
-                                         state.scissor.y + state.scissor.height - 1});
+        clip = intersect(clip, rectOf(state.scissor.x, state.scissor.y, state.scissor.width,
+                                      state.scissor.height));
     if (clip.empty()) return stats;
 
     // Vertex processing: each element's slot in shaded_, InvalidSlot when out of range.
