@@ -139,7 +139,8 @@ bool setupLine(const WindowVertex (&w)[2], const float* const (&vertex)[2], cons
         l.vertex[i] = vertex[i];
     }
     if (l.x[0] == l.x[1] && l.y[0] == l.y[1]) return false;  // no direction: no fragments
-    l.width = std::clamp(width, 1.0f, MaxLineWidth);
+    // Not std::clamp: it passes NaN through, and a NaN width makes the bounds below undefined.
+    l.width = width >= 1.0f ? std::min(width, MaxLineWidth) : 1.0f;
     l.provoking = provoking;
     l.depthOffset = 0.0;
     l.frontFacing = true;
