@@ -155,7 +155,7 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
     flush(b, stats);
 
     if (unwritten > 0)
-        return Error(stringPrintf("vertex shader left gl_Position unset or non-finite for %u "
+        return Error(stringPrintf("vertex shader left gl_Position unset for %u "
                                   "vertices; their primitives were dropped",
                                   unwritten));
     return stats;

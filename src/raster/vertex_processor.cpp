@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "raster/vertex_processor.h"
 
+#include <bit>
 #include <cmath>
 #include <limits>
 #include <unordered_map>
@@ -9,12 +10,18 @@ namespace sgl {
 
 namespace {
 
-// Runs the shader for one vertex into `dst`; returns false if it wrote no finite position.
-bool shadeOne(const Program& program, const VertexAttribs& in, uint32_t index, int varyingCount,
-              float* dst) {
+// A NaN with a payload that arithmetic does not produce: gl_Position is preset to it, so a
+// shader that never writes gl_Position is told apart from one that writes NaN or infinity
+// (pipeline.h: the first is an Error, the second drops the primitive and counts it).
+constexpr uint32_t UnwrittenBits = 0x7fc0beefu;
+
+enum class Shaded { Ok, NonFinite, Unwritten };
+
+// Runs the shader for one vertex into `dst`.
+Shaded shadeOne(const Program& program, const VertexAttribs& in, uint32_t index, int varyingCount,
+                float* dst) {
     VertexOut out;
-    const float nan = std::numeric_limits<float>::quiet_NaN();
-    out.gl_Position = vec4(nan);  // sentinel: a shader that never writes it leaves NaN
+    out.gl_Position = vec4(std::bit_cast<float>(UnwrittenBits));
     for (int i = 0; i < varyingCount; ++i) out.varyings[i] = 0.0f;
     program.vertex(in, index, out);
     dst[0] = out.gl_Position.x;
@@ -23,8 +30,12 @@ bool shadeOne(const Program& program, const VertexAttribs& in, uint32_t index, i
     dst[3] = out.gl_Position.w;
     dst[ShadedVertices::PointSizeOffset] = out.gl_PointSize;
     for (int i = 0; i < varyingCount; ++i) dst[ShadedVertices::VaryingOffset + i] = out.varyings[i];
-    return std::isfinite(dst[0]) && std::isfinite(dst[1]) && std::isfinite(dst[2]) &&
-           std::isfinite(dst[3]);
+    bool finite = true;
+    for (int k = 0; k < 4; ++k) {
+        if (std::bit_cast<uint32_t>(dst[k]) == UnwrittenBits) return Shaded::Unwritten;
+        finite = finite && std::isfinite(dst[k]);
+    }
+    return finite ? Shaded::Ok : Shaded::NonFinite;
 }
 
 }  // namespace
@@ -36,8 +47,9 @@ uint32_t shadeVertexRange(const Program& program, const VertexAttribs& in, uint3
     out.valid.assign(count, 0);
     uint32_t bad = 0;
     for (uint32_t i = 0; i < count; ++i) {
-        out.valid[i] = shadeOne(program, in, first + i, varyingCount, out.at(i)) ? 1 : 0;
-        bad += out.valid[i] ? 0 : 1;
+        const Shaded r = shadeOne(program, in, first + i, varyingCount, out.at(i));
+        out.valid[i] = r == Shaded::Ok ? 1 : 0;
+        bad += r == Shaded::Unwritten ? 1 : 0;
     }
     return bad;
 }
@@ -74,9 +86,9 @@ uint32_t shadeIndexedVertices(const Program& program, const VertexAttribs& in,
         if (*slot == Unset) {
             *slot = slots++;
             out.data.resize(size_t(slots) * size_t(out.stride));
-            const bool ok = shadeOne(program, in, index, varyingCount, out.at(*slot));
-            out.valid.push_back(ok ? 1 : 0);
-            bad += ok ? 0 : 1;
+            const Shaded r = shadeOne(program, in, index, varyingCount, out.at(*slot));
+            out.valid.push_back(r == Shaded::Ok ? 1 : 0);
+            bad += r == Shaded::Unwritten ? 1 : 0;
         }
         index = *slot;
     }
