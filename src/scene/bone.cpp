@@ -15,8 +15,7 @@ namespace sgl {
 mat4 Bone::parentFromBone() const {
     // A3 Task 3's rotateAroundAxisAtPoint(axis, angle, point) = T(p) R T(-p), in degrees;
     // rotateDegrees keeps whole multiples of 90 exact.
-    const mat4 aboutJoint = translate(jointLocation) *
-                            rotateDegrees(jointAngleDegrees, jointAxis) *
+    const mat4 aboutJoint = translate(jointLocation) * rotateDegrees(jointAngleDegrees, jointAxis) *
                             translate(-jointLocation);
     return translate(position) * aboutJoint;
 }
@@ -83,12 +82,12 @@ Skeleton makeTask4Skeleton() {
     Skeleton s;
     const int hip = s.addBone(makeBone(Bone::NoParent, {0.0f, 1.5f, 0.0f}, {0.5f, 0.3f, 0.2f},
                                        {0.0f, 0.0f, 0.0f}, yAxis));
-    const int thigh = s.addBone(makeBone(hip, {0.5f, -1.1f, 0.1f}, {0.1f, 0.7f, 0.1f},
-                                         {0.0f, 0.7f, 0.0f}, xAxis));
-    const int shin = s.addBone(makeBone(thigh, {0.0f, -1.5f, 0.0f}, {0.1f, 0.7f, 0.1f},
-                                        {0.0f, 0.7f, 0.0f}, xAxis));
-    const int foot = s.addBone(makeBone(shin, {0.0f, -0.9f, 0.2f}, {0.15f, 0.1f, 0.3f},
-                                        {0.0f, 0.1f, -0.25f}, xAxis));
+    const int thigh = s.addBone(
+        makeBone(hip, {0.5f, -1.1f, 0.1f}, {0.1f, 0.7f, 0.1f}, {0.0f, 0.7f, 0.0f}, xAxis));
+    const int shin = s.addBone(
+        makeBone(thigh, {0.0f, -1.5f, 0.0f}, {0.1f, 0.7f, 0.1f}, {0.0f, 0.7f, 0.0f}, xAxis));
+    const int foot = s.addBone(
+        makeBone(shin, {0.0f, -0.9f, 0.2f}, {0.15f, 0.1f, 0.3f}, {0.0f, 0.1f, -0.25f}, xAxis));
     CHECK(hip == int(Task4Bone::Hip) && thigh == int(Task4Bone::LeftThigh) &&
           shin == int(Task4Bone::LeftShin) && foot == int(Task4Bone::LeftFoot));
     return s;

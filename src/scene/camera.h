@@ -28,7 +28,7 @@ constexpr int A3CanvasHeight = 461;
 /// The A3 camera. It sits at z = distance and orbits the world x axis by cameraAngle. A3
 /// calls the placement (camera -> world) `view` and builds MVP = projection * view^-1 * model.
 struct A3Camera {
-    float cameraAngleDegrees = 0.0f;  ///< tilt about world +x, degrees, kept in [-90, 90]
+    float cameraAngleDegrees = 0.0f;         ///< tilt about world +x, degrees, kept in [-90, 90]
     float distance = A3CameraDistanceTask2;  ///< world units from the orbit centre
     float fovyDegrees = A3FovyDegrees;       ///< vertical full angle, degrees
     float zNear = A3ZNear, zFar = A3ZFar;    ///< positive distances along the view direction

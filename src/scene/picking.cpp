@@ -20,15 +20,25 @@ vec3 project(const vec3& objPos, const mat4& eyeFromObject, const mat4& clipFrom
 
 std::optional<vec3> unproject(const vec3& winPos, const mat4& eyeFromObject,
                               const mat4& clipFromEye, const vec4& viewport) {
-    // Window -> NDC, then through objectFromClip = inverse(clipFromEye * eyeFromObject).
-    const vec4 ndc((winPos.x - viewport.x) * 2.0f / viewport.z - 1.0f,
-                   (winPos.y - viewport.y) * 2.0f / viewport.w - 1.0f, winPos.z * 2.0f - 1.0f,
-                   1.0f);
-    const std::optional<mat4> objectFromClip = inverse(clipFromEye * eyeFromObject);
+    // Window -> NDC, then through objectFromClip = inverse(clipFromEye * eyeFromObject). Done
+    // in double: near the far plane of a perspective with a large far / near ratio the
+    // inversion is ill-conditioned, and float would add its own error to what the float
+    // input matrices already imply.
+    auto toDouble = [](const mat4& m) {
+        dmat4 d;
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r) d[c][r] = double(m[c][r]);
+        return d;
+    };
+    const dvec4 ndc((double(winPos.x) - viewport.x) * 2.0 / viewport.z - 1.0,
+                    (double(winPos.y) - viewport.y) * 2.0 / viewport.w - 1.0,
+                    double(winPos.z) * 2.0 - 1.0, 1.0);
+    const std::optional<dmat4> objectFromClip =
+        inverse(toDouble(clipFromEye) * toDouble(eyeFromObject));
     if (!objectFromClip) return std::nullopt;
-    const vec4 obj = *objectFromClip * ndc;
-    if (obj.w == 0.0f) return std::nullopt;
-    return vec3(obj) / obj.w;
+    const dvec4 obj = *objectFromClip * ndc;
+    if (obj.w == 0.0) return std::nullopt;
+    return vec3(dvec3(obj.x, obj.y, obj.z) / obj.w);
 }
 
 namespace {
@@ -75,10 +85,9 @@ std::optional<std::size_t> pickNearestToEye(const vec2& mouseWin, std::span<cons
     return best;
 }
 
-std::optional<vec3> dragOnPlane(const vec2& mouseWin, const vec3& eyeWorld,
-                                const vec3& planeOrigin, const vec3& planeNormal,
-                                const mat4& eyeFromWorld, const mat4& clipFromEye,
-                                const vec4& viewport) {
+std::optional<vec3> dragOnPlane(const vec2& mouseWin, const vec3& eyeWorld, const vec3& planeOrigin,
+                                const vec3& planeNormal, const mat4& eyeFromWorld,
+                                const mat4& clipFromEye, const vec4& viewport) {
     // The mouse on the far plane, in world space; the ray runs from the eye through it.
     const std::optional<vec3> mouseWorld =
         unproject(vec3(mouseWin, 1.0f), eyeFromWorld, clipFromEye, viewport);
@@ -110,9 +119,8 @@ std::optional<vec3> dragOnViewPlane(const vec2& mouseWin, const vec3& eyeWorld,
 PickDemo PickDemo::pick2d() {
     PickDemo demo;
     demo.kind = PickDemoKind::TwoD;
-    demo.objects = {{{5.0f, 3.0f, 0.0f}, 0.5f},
-                    {{-10.0f, -5.0f, 0.0f}, 1.2f},
-                    {{4.0f, 10.0f, 0.0f}, 0.9f}};
+    demo.objects = {
+        {{5.0f, 3.0f, 0.0f}, 0.5f}, {{-10.0f, -5.0f, 0.0f}, 1.2f}, {{4.0f, 10.0f, 0.0f}, 0.9f}};
     demo.camera = OrbitCamera(float(demo.width));
     demo.camera.eye = vec3(0.0f, 0.0f, 50.0f);
     return demo;
@@ -121,9 +129,8 @@ PickDemo PickDemo::pick2d() {
 PickDemo PickDemo::pick3d() {
     PickDemo demo;
     demo.kind = PickDemoKind::ThreeD;
-    demo.objects = {{{-2.0f, 3.0f, -4.0f}, 2.0f},
-                    {{-3.0f, 2.0f, 5.0f}, 4.0f},
-                    {{4.0f, 3.0f, -7.0f}, 6.0f}};
+    demo.objects = {
+        {{-2.0f, 3.0f, -4.0f}, 2.0f}, {{-3.0f, 2.0f, 5.0f}, 4.0f}, {{4.0f, 3.0f, -7.0f}, 6.0f}};
     demo.camera = OrbitCamera(float(demo.width));
     demo.camera.eye = vec3(20.0f, 30.0f, 30.0f);
     return demo;
@@ -144,10 +151,10 @@ std::vector<vec3> PickDemo::centers() const {
 
 std::optional<std::size_t> PickDemo::mouseDown(const vec2& mouseWin) {
     const std::vector<vec3> c = centers();
-    selected = kind == PickDemoKind::TwoD
-                   ? pickNearestOnScreen(mouseWin, c, eyeFromWorld(), clipFromEye(), viewport())
-                   : pickNearestToEye(mouseWin, c, camera.eye, eyeFromWorld(), clipFromEye(),
-                                      viewport());
+    selected =
+        kind == PickDemoKind::TwoD
+            ? pickNearestOnScreen(mouseWin, c, eyeFromWorld(), clipFromEye(), viewport())
+            : pickNearestToEye(mouseWin, c, camera.eye, eyeFromWorld(), clipFromEye(), viewport());
     dragging_ = selected.has_value();
     if (!selected) return selected;
     if (kind == PickDemoKind::TwoD) {

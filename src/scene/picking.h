@@ -30,8 +30,8 @@ vec3 project(const vec3& objPos, const mat4& eyeFromObject, const mat4& clipFrom
              const vec4& viewport);
 
 /// gluUnProject (glu.js unproject): window (x, y pixels, z in [0, 1]) -> object space, by
-/// inverting clipFromEye * eyeFromObject and dividing by w. nullopt when that matrix is
-/// singular or the resulting w is 0. @see gluUnProject
+/// inverting clipFromEye * eyeFromObject and dividing by w, in double precision (as GLU
+/// does). nullopt when that matrix is singular or the resulting w is 0. @see gluUnProject
 std::optional<vec3> unproject(const vec3& winPos, const mat4& eyeFromObject,
                               const mat4& clipFromEye, const vec4& viewport);
 
@@ -56,10 +56,9 @@ std::optional<std::size_t> pickNearestToEye(const vec2& mouseWin, std::span<cons
 /// with normal planeNormal (world space, any nonzero length). nullopt when unproject fails
 /// or the ray is parallel to the plane (|dot(ray, n)| below 1e-6 of |ray| |n|). Like the demos,
 /// a plane behind the eye still gives a point (on the backward extension of the ray).
-std::optional<vec3> dragOnPlane(const vec2& mouseWin, const vec3& eyeWorld,
-                                const vec3& planeOrigin, const vec3& planeNormal,
-                                const mat4& eyeFromWorld, const mat4& clipFromEye,
-                                const vec4& viewport);
+std::optional<vec3> dragOnPlane(const vec2& mouseWin, const vec3& eyeWorld, const vec3& planeOrigin,
+                                const vec3& planeNormal, const mat4& eyeFromWorld,
+                                const mat4& clipFromEye, const vec4& viewport);
 
 /// pick2d's drag: dragOnPlane onto the plane z = 0.
 std::optional<vec3> dragOnPlaneZ0(const vec2& mouseWin, const vec3& eyeWorld,
