@@ -116,27 +116,35 @@ void clipTriangle(const ClipPlanes& planes, const float* a, const float* b, cons
 bool clipLine(const ClipPlanes& planes, const float* a, const float* b, int varyings,
               Arena& arena, const float*& out0, const float*& out1) {
     // Liang-Barsky: keep the parameter interval [t0, t1] of a + t (b - a) inside all planes.
+    // Each bound is also kept as s = 1 - t, computed directly, and a new end is interpolated
+    // from the nearer end of the segment (as clipTriangle interpolates from the inside end):
+    // with a = 1e38 and b near the plane, t rounds to 1 and a + t (b - a) cancels to w = 0,
+    // while b + s (a - b) keeps the precision of b.
     const double pa[4] = {a[0], a[1], a[2], a[3]}, pb[4] = {b[0], b[1], b[2], b[3]};
-    double t0 = 0.0, t1 = 1.0;
+    double t0 = 0.0, s0 = 1.0, t1 = 1.0, s1 = 0.0;
     for (int p = 0; p < ClipPlanes::Count; ++p) {
         const double da = distanceTo(planes, p, pa), db = distanceTo(planes, p, pb);
         if (!(da >= 0.0) && !(db >= 0.0)) return false;
         if (da >= 0.0 && db >= 0.0) continue;
-        const double t = da / (da - db);
-        if (da < 0.0)
+        const double t = da / (da - db), s = db / (db - da);
+        if (da < 0.0) {
             t0 = std::max(t0, t);
-        else
+            s0 = std::min(s0, s);
+        } else {
             t1 = std::min(t1, t);
-        if (t0 > t1) return false;
+            s1 = std::max(s1, s);
+        }
+        if (t0 > t1 || s0 < s1) return false;
     }
     const int stride = ShadedVertices::VaryingOffset + varyings;
-    auto make = [&](double t) {
+    auto make = [&](double t, double s) {
         float* v = arena.alloc<float>(size_t(stride));
-        for (int k = 0; k < stride; ++k) v[k] = float(a[k] + t * (double(b[k]) - a[k]));
+        for (int k = 0; k < stride; ++k)
+            v[k] = float(t <= 0.5 ? a[k] + t * (double(b[k]) - a[k]) : b[k] + s * (double(a[k]) - b[k]));
         return static_cast<const float*>(v);
     };
-    out0 = t0 > 0.0 ? make(t0) : a;
-    out1 = t1 < 1.0 ? make(t1) : b;
+    out0 = t0 > 0.0 ? make(t0, s0) : a;
+    out1 = t1 < 1.0 ? make(t1, s1) : b;
     return true;
 }
 
