@@ -43,6 +43,13 @@ namespace {
 // does; the default floating-point rounding mode is assumed).
 int64_t snap(double v) { return int64_t(std::nearbyint(v * double(SubPixelScale))); }
 
+// Clipping keeps window x, y inside the guard band, so snapped values fit in 24 bits. Only
+// the round-off of clipping extreme input (a vertex at 1e38, w ~ 0 where it is cut) can
+// leave it, and snapping a huge or non-finite value is undefined: such primitives are dropped.
+bool snappable(const WindowVertex& v) {
+    return std::abs(v.x) <= 2.0 * GuardBandPixels && std::abs(v.y) <= 2.0 * GuardBandPixels;
+}
+
 int64_t floorDiv(int64_t a, int64_t b) {
     int64_t q = a / b;
     if ((a % b != 0) && ((a < 0) != (b < 0))) --q;
@@ -74,6 +81,8 @@ bool edgeIncludesCentres(int64_t dx, int64_t dy) {
 
 bool setupTriangle(const WindowVertex (&w)[3], const float* const (&vertex)[3],
                    const float* provoking, const PixelRect& clip, TriangleSetup& t, bool& ccw) {
+    for (const WindowVertex& v : w)
+        if (!snappable(v)) return false;
     int64_t X[3], Y[3];
     for (int i = 0; i < 3; ++i) {
         X[i] = snap(w[i].x);
@@ -131,6 +140,7 @@ double polygonOffset(const TriangleSetup& t, const PolygonOffset& po, DepthForma
 
 bool setupLine(const WindowVertex (&w)[2], const float* const (&vertex)[2], const float* provoking,
                float width, const PixelRect& clip, LineSetup& l) {
+    if (!snappable(w[0]) || !snappable(w[1])) return false;
     for (int i = 0; i < 2; ++i) {
         l.x[i] = snap(w[i].x);
         l.y[i] = snap(w[i].y);
