@@ -4,6 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
+scripts/fetch_assets.sh   # real test meshes into assets/ (git-ignored)
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$(nproc)" --target softgl
 ./build/release/src/app/softgl gallery "$@"

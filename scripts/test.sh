@@ -4,6 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
+scripts/fetch_assets.sh   # real test meshes into assets/ (git-ignored)
 jobs=$(nproc)
 
 cmake --preset release -DSOFTGL_BUILD_TESTS=ON >/dev/null
