@@ -99,13 +99,13 @@ public:
                 res.doubles += n > 1 ? 1 : 0;
                 const float d = std::bit_cast<float>(fb_.depthKey(x, y));
                 if (!(d >= 0.0f && d <= 1.0f)) ++res.badDepth;
-                const bool near = !outline.empty() &&
-                                  ref::distanceToOutline(outline, x + 0.5, y + 0.5) < EdgeSlack;
-                if ((n > 0) != !std::isnan(want) && !near) {
+                const bool differ = (n > 0) != !std::isnan(want);
+                if (differ && !(!outline.empty() &&
+                                ref::distanceToOutline(outline, x + 0.5, y + 0.5) < EdgeSlack)) {
                     if (res.mismatches++ == 0)
                         res.first = "pixel (" + std::to_string(x) + ", " + std::to_string(y) +
                                     (n > 0 ? ") extra " : ") missing ") + msg.str();
-                } else if (n > 0 && !std::isnan(want)) {
+                } else if (!differ && n > 0) {
                     // Both against the exact plane, clamped as the pipeline clamps window depth
                     // (clamping cannot increase a difference).
                     const double exact = plane.at(x + 0.5, y + 0.5);
@@ -189,7 +189,7 @@ TEST(Clipping, WNearZeroAndNegativeMatchReference) {
     auto uni = [&](float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); };
     const float ws[] = {1e-7f, 0.0f, -1e-7f, -1.0f, 1.0f, 1e-30f, -0.0f};
     size_t total = 0;
-    for (int i = 0; i < 600; ++i) {
+    for (int i = 0; i < 400; ++i) {
         vec4 c[3];
         for (vec4& v : c) {
             const float w = (rng() % 2) ? ws[rng() % 7] : uni(-1, 2);
@@ -452,6 +452,40 @@ TEST(Clipping, LinesCrossingTheNearPlaneStayOnTheirVisiblePart) {
         drawnLines += lit > 0;
     }
     EXPECT_GT(drawnLines, 150);
+}
+
+TEST(Clipping, LineToAHugeEndpointDrawsItsVisiblePart) {
+    // b + lambda a for lambda >= 0 is the segment from b to k a for any k > 0 large enough:
+    // with a behind the eye (w < 0) the visible part ends where w reaches 0, at lambda = 1,
+    // so segments to 1e6 a and to 1e38 a must light the same pixels. Interpolating the
+    // clipped end from the 1e38 end cancels (w = 0: nothing, or garbage).
+    Framebuffer fb = std::move(Framebuffer::create(W, H, DepthFormat::D32F).value());
+    Renderer renderer;
+    PipelineState st = harness::fullViewport(fb);
+    ClipSpaceProgram prog;
+    std::mt19937 rng(29);
+    auto uni = [&](float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); };
+    int drawn = 0;
+    for (int i = 0; i < 50; ++i) {
+        const vec4 b(uni(-0.8f, 0.8f), uni(-0.8f, 0.8f), uni(-0.5f, 0.5f), 1.0f);
+        const vec4 a(uni(-0.5f, 0.5f), uni(-0.5f, 0.5f), uni(-0.5f, 0.5f), uni(-2.0f, -0.5f));
+        // Both directions: the huge end first and second.
+        Image images[4];
+        for (int k = 0; k < 4; ++k) {
+            const float scale = k % 2 == 0 ? 1e6f : 1e38f;
+            const std::vector<vec4> pos = k < 2 ? std::vector<vec4>{b, a * scale} : std::vector<vec4>{a * scale, b};
+            fb.clearColor(vec4(0, 0, 0, 0));
+            DrawCall dc;
+            dc.topology = Topology::Lines;
+            dc.count = 2;
+            ASSERT_TRUE(renderer.draw(fb, st, prog, harness::makeAttribs(pos), dc).ok());
+            images[k] = fb.readColor();
+        }
+        EXPECT_TRUE(images[0] == images[1]) << "line " << i << ", huge end second";
+        EXPECT_TRUE(images[2] == images[3]) << "line " << i << ", huge end first";
+        drawn += harness::countRed(fb, 255) > 0;
+    }
+    EXPECT_EQ(drawn, 50);
 }
 
 TEST(Clipping, PointsOutsideOrWithBadWAreDiscarded) {

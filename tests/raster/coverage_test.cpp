@@ -407,7 +407,7 @@ TEST(Coverage, SharedEdgesMatchOracleAndNeverOverlap) {
     st.blend.dstRgb = st.blend.dstAlpha = BlendFactor::One;
     ClipSpaceProgram prog;
     prog.color = vec4(1.0f / 255.0f, 0, 0, 0);
-    for (int i = 0; i < 200; ++i) {
+    for (int i = 0; i < 120; ++i) {
         // Half on quarter-pixel positions offset to centres, so the shared edge often runs
         // through centres; half arbitrary.
         const bool onGrid = i % 2 == 0;

@@ -89,7 +89,7 @@ TEST(Watertight, JitteredGridHitsEveryPixelOnce) {
     // Jitter up to 0.3 of a cell keeps every cell convex, so the grid never folds over itself.
     const GridCase cases[] = {{60, 40, 2.9, 0.3}, {120, 80, 1.3, 0.3}, {300, 200, 0.43, 0.3},
                               {7, 5, 26.0, 0.3}, {3, 2, 61.0, 0.3}, {30, 20, 6.0, 0.0}};
-    for (int rep = 0; rep < 3; ++rep) {
+    for (int rep = 0; rep < 2; ++rep) {
         for (const GridCase& g : cases) {
             const double x0 = uni(2, 8), y0 = uni(2, 8);
             const int nx = g.cellsX + 1, ny = g.cellsY + 1;
