@@ -46,8 +46,7 @@ vec3 a3Shade(const A3Lighting& lighting, const vec3& p, const vec3& n, const vec
     return lighting.ka + direct / r2;
 }
 
-A3Transforms A3Transforms::from(const A3Camera& camera, const mat4& worldFromObject,
-                                float aspect) {
+A3Transforms A3Transforms::from(const A3Camera& camera, const mat4& worldFromObject, float aspect) {
     A3Transforms t;
     t.clipFromObject = camera.clipFromModel(worldFromObject, aspect);
     t.worldFromObject = worldFromObject;
@@ -95,7 +94,8 @@ void A3BlinnPhongProgram::vertex(const VertexAttribs& in, uint32_t index, Vertex
 void A3BlinnPhongProgram::fragment(FragmentQuad& quad) const {
     for (int i = 0; i < 4; ++i) {
         const vec3 n = safeNormalize(quad.varying3(3, i));
-        quad.gl_FragColor[i] = vec4(a3Shade(lighting, quad.varying3(0, i), n, eyeWorld, true), 1.0f);
+        quad.gl_FragColor[i] =
+            vec4(a3Shade(lighting, quad.varying3(0, i), n, eyeWorld, true), 1.0f);
     }
 }
 

@@ -57,8 +57,7 @@ std::vector<WireDraw> task3Scene(double t) {
     std::vector<WireDraw> draws;
     const struct {
         vec3 axis, pivot;
-    } Orbits[] = {
-        {XAxis, pivotOne}, {-YAxis, pivotOne}, {YAxis, pivotTwo}, {-XAxis, pivotTwo}};
+    } Orbits[] = {{XAxis, pivotOne}, {-YAxis, pivotOne}, {YAxis, pivotTwo}, {-XAxis, pivotTwo}};
     for (const auto& o : Orbits)
         draws.push_back({a3::WireCubePositions, a3::WireCubeIndices,
                          rotateAroundAxisAtPoint(angle, o.axis, o.pivot)});
@@ -109,10 +108,10 @@ ParamSpec divideParam(bool task1) {
     ParamSpec p;
     p.name = "divide";
     p.kind = ParamSpec::Kind::Choice;
-    p.description = task1 ? "perspective divide: z = the assignment's x/z, y/z; w = the "
-                            "homogeneous divide by clip w (identical here: the matrix sets w = z)"
-                          : "perspective divide: z = the skeleton's x/z, y/z by CLIP z "
-                            "(images ~2-3% larger); w = the true homogeneous divide by clip w";
+    p.description = task1 ? "perspective divide: z = x/z, y/z as the assignment asks; w = by "
+                            "clip w, the same here (the matrix copies z into w)"
+                          : "perspective divide: z = by clip z, as the skeleton does (images "
+                            "~2-3% larger); w = by clip w (the correct homogeneous divide)";
     p.defaultValue = "z";
     p.choices = {"z", "w"};
     return p;
@@ -211,10 +210,10 @@ Status renderTask5(Framebuffer& fb, const Params& params) {
     for (int i = 0; i < 3; ++i) {
         black.xf.clipFromObject = camera.clipFromModel(models[size_t(i)], aspect);
         const bool sphere = i == 2;
-        Status st = sphere ? drawTriangles(fb, state, black, a3::spherePositions(), {},
-                                           a3::sphereTriIndices())
-                           : drawTriangles(fb, state, black, a3::CubePositions, {},
-                                           a3::CubeIndices);
+        Status st =
+            sphere
+                ? drawTriangles(fb, state, black, a3::spherePositions(), {}, a3::sphereTriIndices())
+                : drawTriangles(fb, state, black, a3::CubePositions, {}, a3::CubeIndices);
         if (!st) return st;
     }
     return Ok{};
@@ -309,7 +308,7 @@ std::vector<CatalogEntry> assignmentEntries() {
             "-x, seen from z = 30.");
         e.params = {divideParam(false), cameraAngleParam(), fovParam()};
         // One revolution takes 3.6 s.
-        setAnimated(e, 0.5, 3.6);
+        setAnimated(e, 1.2, 3.6);
         e.render = [](Framebuffer& fb, const Params& p) {
             return renderWire(fb, p, task3Scene(p.timeSeconds), A3CameraDistanceTask3);
         };

@@ -76,7 +76,7 @@ struct CanvasSegment {
 /// A line mesh with its placement: A3's WireframeMesh(_Two) and the model matrix it is
 /// rendered with.
 struct WireDraw {
-    std::span<const vec3> positions;  ///< model space
+    std::span<const vec3> positions;    ///< model space
     std::span<const uint16_t> indices;  ///< pairs, for Lines
     mat4 worldFromModel;
 };
@@ -131,12 +131,12 @@ std::array<mat4, 2> task6Models(double t);
 
 /// The constants of A3's Lambert and Phong shaders (§3.6, §4 item 18), in WORLD space.
 struct A3Lighting {
-    vec3 lightPosition{4.0f, 1.0f, 4.0f};  ///< world space
-    float intensity = 20.0f;               ///< I: radiance I / r^2 at distance r
+    vec3 lightPosition{4.0f, 1.0f, 4.0f};     ///< world space
+    float intensity = 20.0f;                  ///< I: radiance I / r^2 at distance r
     vec3 ka = vec3(1.0f, 0.5f, 0.5f) * 0.3f;  ///< ambient colour (not attenuated)
     vec3 kd = vec3(1.0f, 0.5f, 0.5f) * 0.7f;  ///< diffuse reflectance
-    vec3 ks{0.4f, 0.4f, 0.4f};  ///< specular reflectance (task 7)
-    float shininess = 60.0f;    ///< A3's n, the Blinn-Phong exponent (task 7)
+    vec3 ks{0.4f, 0.4f, 0.4f};                ///< specular reflectance (task 7)
+    float shininess = 60.0f;                  ///< A3's n, the Blinn-Phong exponent (task 7)
 };
 
 /// A3's colour at world point p with unit world normal n:
@@ -155,14 +155,13 @@ struct A3Transforms {
     mat3 worldNormalFromObject;  ///< its inverse-transpose (normalMatrix)
 
     /// The normal matrix falls back to mat3(worldFromObject) when that is singular.
-    static A3Transforms from(const A3Camera& camera, const mat4& worldFromObject,
-                             float aspect);
+    static A3Transforms from(const A3Camera& camera, const mat4& worldFromObject, float aspect);
 };
 
 /// Task 6: a3Shade without specular per vertex (Gouraud), interpolated. Positions from
 /// attribute 0, normals from attribute 1 (builtin_programs.h's locations).
 class A3LambertProgram final : public Program {
-public:
+  public:
     A3Transforms xf;
     A3Lighting lighting;
 
@@ -174,7 +173,7 @@ public:
 /// Task 7: a3Shade with specular per fragment; world position and normal interpolated, the
 /// normal renormalised.
 class A3BlinnPhongProgram final : public Program {
-public:
+  public:
     A3Transforms xf;
     A3Lighting lighting;
     vec3 eyeWorld{0.0f};  ///< world position of the camera

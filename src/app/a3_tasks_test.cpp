@@ -38,8 +38,7 @@ Params params(const CatalogEntry& e, const Sets& sets = {}, double t = 0.0) {
     return p.ok() ? *p : *Params::make(e.params, {}, t);
 }
 
-Image render(std::string_view name, int width, int height, const Sets& sets = {},
-             double t = 0.0) {
+Image render(std::string_view name, int width, int height, const Sets& sets = {}, double t = 0.0) {
     const CatalogEntry& e = entry(name);
     Result<Framebuffer> fb = Framebuffer::create(width, height, DepthFormat::D24S8);
     EXPECT_TRUE(fb.ok());
@@ -167,7 +166,8 @@ TEST(A3Divide, ACorridorThroughTheEyeIsSeenDownItsLength) {
         // diagonals through the centre (x and y are scaled alike: f / aspect W / 2 = f H / 2),
         // meeting the top and bottom rows 45 pixels either side of the centre.
         for (int y : {0, 88})
-            for (int x : {33, 123}) EXPECT_GT(countBlack(im, x, y, x + 4, y + 1), 0) << x << "," << y;
+            for (int x : {33, 123})
+                EXPECT_GT(countBlack(im, x, y, x + 4, y + 1), 0) << x << "," << y;
     }
 }
 
@@ -182,8 +182,8 @@ vec4 handClip(vec3 world, float angleDegrees, float fovyDegrees, float aspect) {
     const double ye = world.y * std::cos(a) + world.z * std::sin(a);
     const double ze = -world.y * std::sin(a) + world.z * std::cos(a) - 8.0;
     const double f = 1.0 / std::tan(fovyDegrees * PiD / 360.0), n = 0.1, fa = 100.0;
-    return vec4(float(f / aspect * xe), float(f * ye), float((fa + n) / (n - fa) * ze + 2 * fa * n / (n - fa)),
-                float(-ze));
+    return vec4(float(f / aspect * xe), float(f * ye),
+                float((fa + n) / (n - fa) * ze + 2 * fa * n / (n - fa)), float(-ze));
 }
 
 TEST(A3Task2, MvpMatchesAHandWrittenMatrix) {
@@ -380,9 +380,11 @@ TEST(A3Lighting, WorldSpaceLambertEqualsTheEyeSpaceBuiltin) {
         const bool sphere = i == 0;
         VertexAttribs va;
         va.vertexCount = sphere ? uint32_t(a3::SphereVertexCount) : 24u;
-        va.attrib[attrib::Position].data = sphere ? a3::spherePositions().data() : a3::CubePositions.data();
+        va.attrib[attrib::Position].data =
+            sphere ? a3::spherePositions().data() : a3::CubePositions.data();
         va.attrib[attrib::Position].size = 3;
-        va.attrib[attrib::Normal].data = sphere ? a3::sphereNormals().data() : a3::CubeNormals.data();
+        va.attrib[attrib::Normal].data =
+            sphere ? a3::sphereNormals().data() : a3::CubeNormals.data();
         va.attrib[attrib::Normal].size = 3;
         DrawCall call;
         call.count = sphere ? uint32_t(a3::SphereTriIndexCount) : 36u;

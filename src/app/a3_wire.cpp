@@ -77,7 +77,9 @@ void appendSegments(std::span<const vec3> positions, std::span<const uint16_t> i
 
 std::vector<CanvasSegment> task1Segments(float width, float height, Divide divide) {
     std::vector<CanvasSegment> out;
-    const auto canvasOf = [&](const vec2& xy) { return task1CanvasFromProjected(xy, width, height); };
+    const auto canvasOf = [&](const vec2& xy) {
+        return task1CanvasFromProjected(xy, width, height);
+    };
     appendSegments(a3::Task1WireCubePositionsOne, a3::WireCubeIndices, divide, task1ClipFromWorld,
                    canvasOf, out);
     appendSegments(a3::Task1WireCubePositionsTwo, a3::WireCubeIndices, divide, task1ClipFromWorld,
@@ -91,7 +93,9 @@ std::vector<CanvasSegment> projectWire(std::span<const WireDraw> draws, const A3
                                        Divide divide, float width, float height) {
     std::vector<CanvasSegment> out;
     const float aspect = width / height;
-    const auto canvasOf = [&](const vec2& xy) { return task2CanvasFromProjected(xy, width, height); };
+    const auto canvasOf = [&](const vec2& xy) {
+        return task2CanvasFromProjected(xy, width, height);
+    };
     for (const WireDraw& d : draws) {
         const mat4 clipFromModel = camera.clipFromModel(d.worldFromModel, aspect);
         const auto clipOf = [&](const vec3& p) { return clipFromModel * vec4(p, 1.0f); };
