@@ -167,6 +167,33 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
         iLo = floorDiv(m0 + dm - Half, S) + 1;
         iHi = floorDiv(m0 - Half, S);
     }
+    // Diamond exit at the ends (GL 4.6 §14.5.1): the pixel whose diamond
+    // |x - xc| + |y - yc| < 1/2 holds the start is drawn, since the segment leaves it, and the
+    // pixel whose diamond holds the end is not, since the segment stops inside it. Between
+    // the ends, crossing a column's centre is crossing that column's diamond, so the centre
+    // rule above already is the diamond-exit rule there. (The diamond is symmetric in x and y,
+    // so the test reads the same in major/minor coordinates.)
+    auto diamondOf = [](int64_t m, int64_t n, int64_t& pm, int64_t& pn) {
+        pm = floorDiv(m, S);
+        pn = floorDiv(n, S);
+        return std::abs(m - (pm * S + Half)) + std::abs(n - (pn * S + Half)) < Half;
+    };
+    bool startInDiamond = false;
+    int64_t startMaj = 0, startMin = 0;
+    {
+        int64_t em, en;
+        if (diamondOf(m0, n0, startMaj, startMin)) {
+            startInDiamond = true;
+            if (dm > 0)
+                iLo = std::min(iLo, startMaj);
+            else
+                iHi = std::max(iHi, startMaj);
+        }
+        if (diamondOf(m0 + dm, n0 + dn, em, en)) {
+            if (dm > 0 && iHi == em) iHi = em - 1;
+            if (dm < 0 && iLo == em) iLo = em + 1;
+        }
+    }
     const int rMajLo = xMajor ? r.x0 : r.y0, rMajHi = xMajor ? r.x1 : r.y1;
     const int rMinLo = xMajor ? r.y0 : r.x0, rMinHi = xMajor ? r.y1 : r.x1;
     iLo = std::max<int64_t>(iLo, rMajLo);
@@ -196,8 +223,9 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
         const int64_t num = n0 * den + (c - m0) * dn * sgn;
         // Rows j whose centre j*S + Half lies in [N - wi*S/2, N + wi*S/2).
         const int64_t halfW = int64_t(wi) * Half;
-        const int64_t jLo = ceilDiv(num - (halfW + Half) * den, S * den);
-        const int64_t jHi = ceilDiv(num + (halfW - Half) * den, S * den) - 1;
+        int64_t jLo = ceilDiv(num - (halfW + Half) * den, S * den);
+        int64_t jHi = ceilDiv(num + (halfW - Half) * den, S * den) - 1;
+        if (startInDiamond && i == startMaj && wi == 1) jLo = jHi = startMin;  // the start pixel
         for (int64_t j = std::max<int64_t>(jLo, rMinLo); j <= std::min<int64_t>(jHi, rMinHi); ++j) {
             const int px = int(xMajor ? i : j), py = int(xMajor ? j : i);
             written += shadeSingle(ctx, px, py, l.frontFacing, l.vertex, l.provoking, 2, param, quad);
