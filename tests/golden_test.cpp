@@ -1,11 +1,16 @@
 // SPDX-License-Identifier: MIT
-// Golden-image tests: every core scene (app/core_scenes.h) rendered at GoldenSize and compared
+// Golden-image tests: every catalog entry (app/catalog.h: core scenes, assignment tasks and
+// lecture demos) rendered at its golden size (goldenSize below) and still time, and compared
 // with tests/golden/<name>.png within the tolerance tests/golden/expectations.txt gives it.
 // On a mismatch the actual image, the expected one and a diff go to the build folder.
-// Regenerate the references with SOFTGL_UPDATE_GOLDEN=1 (see tests/golden/expectations.txt).
+// A new entry fails until it has a line and an image: SOFTGL_UPDATE_GOLDEN=missing adds
+// both, SOFTGL_UPDATE_GOLDEN=1 rewrites the images (tests/golden/README.md).
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -13,17 +18,37 @@
 #include <string>
 #include <vector>
 
-#include "app/core_scenes.h"
+#include "app/catalog.h"
 #include "util/error.h"
 #include "util/image.h"
 
 namespace sgl {
 namespace {
 
-/// The size and time every golden image is rendered at (`softgl gallery --size 96x96` gives
-/// the same images, since its default time is 0).
-constexpr int GoldenWidth = 96, GoldenHeight = 96;
-constexpr double GoldenTime = 0.0;
+/// Longest side of a golden image, pixels; the other side keeps the aspect ratio of the
+/// entry's default size (820x461 becomes 96x54, 256x256 96x96).
+constexpr int GoldenLongSide = 96;
+
+struct GoldenSize {
+    int width, height;
+};
+
+GoldenSize goldenSize(const CatalogEntry& e) {
+    const auto scaled = [](int side, int longSide) {
+        return std::max(1, int(std::lround(double(GoldenLongSide) * side / longSide)));
+    };
+    if (e.defaultWidth >= e.defaultHeight)
+        return {GoldenLongSide, scaled(e.defaultHeight, e.defaultWidth)};
+    return {scaled(e.defaultWidth, e.defaultHeight), GoldenLongSide};
+}
+
+/// The image of `e` the golden test compares: golden size, still time, default parameters.
+Result<Image> renderGolden(const CatalogEntry& e) {
+    Result<Params> params = Params::make(e.params, {}, e.stillTime);
+    if (!params) return params.error();
+    const GoldenSize size = goldenSize(e);
+    return renderEntry(e, size.width, size.height, *params);
+}
 
 const std::string& sourceDir() {
     static const std::string dir = [] {
@@ -33,12 +58,21 @@ const std::string& sourceDir() {
     return dir;
 }
 std::string goldenDir() { return sourceDir() + "/tests/golden"; }
-std::string goldenPath(std::string_view name) { return goldenDir() + "/" + std::string(name) + ".png"; }
-
-bool updating() {
-    const char* env = std::getenv("SOFTGL_UPDATE_GOLDEN");
-    return env && *env && std::string(env) != "0";
+std::string goldenPath(std::string_view name) {
+    return goldenDir() + "/" + std::string(name) + ".png";
 }
+
+/// SOFTGL_UPDATE_GOLDEN: unset, empty or 0 compares; "missing" creates the images and
+/// expectation lines that do not exist yet and compares the rest; anything else (1, all)
+/// rewrites every image of the tests that run and adds missing lines.
+enum class Update { None, Missing, All };
+
+Update updateMode() {
+    const char* env = std::getenv("SOFTGL_UPDATE_GOLDEN");
+    if (!env || !*env || std::string(env) == "0") return Update::None;
+    return std::string(env) == "missing" ? Update::Missing : Update::All;
+}
+bool updating() { return updateMode() != Update::None; }
 
 /// One line of expectations.txt.
 struct Expectation {
@@ -116,59 +150,102 @@ int compareImages(const Image& actual, const Image& expected, int tolerance, int
     return count;
 }
 
-std::string testName(std::string_view scene) {
-    std::string s(scene);
-    std::replace(s.begin(), s.end(), '-', '_');  // gtest names: letters, digits, '_'
+/// Section and name as a gtest name ("core_hello_triangle"): letters, digits and '_'.
+std::string testName(const CatalogEntry& e) {
+    std::string s = e.section + "_" + e.name;
+    for (char& c : s)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
     return s;
+}
+
+/// The line SOFTGL_UPDATE_GOLDEN adds for an entry without one: exact, as every image of
+/// this deterministic pipeline is; edit the reason if the entry needs a tolerance.
+std::string newExpectationLine(const CatalogEntry& e) {
+    return e.name + "  0 0  exact: deterministic rendering (line added by SOFTGL_UPDATE_GOLDEN)";
 }
 
 TEST(GoldenExpectations, FileParses) {
     ASSERT_TRUE(expectations().ok()) << expectations().error().toString();
 }
 
-// A new scene without a golden entry and image fails here (and in its GoldenImage test).
-TEST(GoldenExpectations, EveryCoreSceneHasOneEntryAndImage) {
+// A new entry without a golden line and image fails here (and in its GoldenImage test).
+// With SOFTGL_UPDATE_GOLDEN set, the missing lines are appended to expectations.txt.
+TEST(GoldenExpectations, EveryEntryHasOneLineAndImage) {
     ASSERT_TRUE(expectations().ok()) << expectations().error().toString();
-    for (const CoreScene& s : coreScenes()) {
+    std::vector<std::string> added;
+    for (const CatalogEntry& e : catalog()) {
         const auto n = std::count_if(expectations()->begin(), expectations()->end(),
-                                     [&](const Expectation& e) { return e.name == s.name; });
-        EXPECT_EQ(n, 1) << "scene '" << s.name << "' needs exactly one line in "
-                        << goldenDir() << "/expectations.txt";
-        if (!updating()) {
-            EXPECT_TRUE(std::filesystem::exists(goldenPath(s.name)))
-                << "no golden image " << goldenPath(s.name)
-                << "; create it with SOFTGL_UPDATE_GOLDEN=1";
+                                     [&](const Expectation& x) { return x.name == e.name; });
+        if (n == 0 && updating()) {
+            added.push_back(newExpectationLine(e));
+            continue;
         }
+        EXPECT_EQ(n, 1) << e.section << " entry '" << e.name << "' needs exactly one line in "
+                        << goldenDir() << "/expectations.txt; SOFTGL_UPDATE_GOLDEN=missing "
+                        << "adds it and the image (tests/golden/README.md)";
+        if (!updating()) {
+            EXPECT_TRUE(std::filesystem::exists(goldenPath(e.name)))
+                << "no golden image " << goldenPath(e.name)
+                << "; create it with SOFTGL_UPDATE_GOLDEN=missing (tests/golden/README.md)";
+        }
+    }
+    if (!added.empty()) {
+        std::ofstream f(goldenDir() + "/expectations.txt", std::ios::app);
+        for (const std::string& line : added) f << line << '\n';
+        ASSERT_TRUE(f.good()) << "cannot append to " << goldenDir() << "/expectations.txt";
+        for (const std::string& line : added)
+            std::printf("added to expectations.txt: %s\n", line.c_str());
     }
 }
 
-TEST(GoldenExpectations, EveryEntryNamesACoreScene) {
+TEST(GoldenExpectations, EveryLineNamesAnEntry) {
     ASSERT_TRUE(expectations().ok()) << expectations().error().toString();
     for (const Expectation& e : *expectations())
-        EXPECT_NE(findCoreScene(e.name), nullptr)
-            << e.loc.toString() << ": no core scene is called '" << e.name << "'";
+        EXPECT_NE(findEntry(e.name), nullptr)
+            << e.loc.toString() << ": no catalog entry is called '" << e.name
+            << "' (remove the line and its image if the entry is gone)";
+}
+
+TEST(GoldenSize, KeepsTheAspectWithTheLongSideAt96) {
+    CatalogEntry e;
+    e.defaultWidth = 820;
+    e.defaultHeight = 461;
+    EXPECT_EQ(goldenSize(e).width, 96);
+    EXPECT_EQ(goldenSize(e).height, 54);
+    e.defaultWidth = e.defaultHeight = 256;
+    EXPECT_EQ(goldenSize(e).width, 96);
+    EXPECT_EQ(goldenSize(e).height, 96);
+    e.defaultWidth = 300;
+    e.defaultHeight = 600;
+    EXPECT_EQ(goldenSize(e).width, 48);
+    EXPECT_EQ(goldenSize(e).height, 96);
+    e.defaultWidth = 5000;
+    e.defaultHeight = 1;
+    EXPECT_EQ(goldenSize(e).height, 1);
 }
 
 // Rendering twice gives the same bytes: no uninitialised memory, no hidden state between
-// renders (every scene builds its own Renderer and clears what it draws on).
-TEST(CoreScenes, RenderingIsRepeatable) {
-    for (const CoreScene& s : coreScenes()) {
-        SceneParams p;
-        p.timeSeconds = 1.25;
-        Result<Image> a = renderCoreScene(s, 37, 23, p);
-        Result<Image> b = renderCoreScene(s, 37, 23, p);
-        ASSERT_TRUE(a.ok() && b.ok()) << s.name;
-        EXPECT_TRUE(*a == *b) << s.name;
+// renders (every entry clears what it draws on and reads no clock).
+TEST(Catalog, RenderingIsRepeatable) {
+    for (const CatalogEntry& e : catalog()) {
+        Result<Params> p = Params::make(e.params, {}, 1.25);
+        ASSERT_TRUE(p.ok()) << e.name << ": " << p.error().toString();
+        Result<Image> a = renderEntry(e, 37, 23, *p);
+        Result<Image> b = renderEntry(e, 37, 23, *p);
+        ASSERT_TRUE(a.ok() && b.ok()) << e.name;
+        EXPECT_TRUE(*a == *b) << e.name;
     }
 }
 
 // Odd sizes (down to 1x1, and panels narrower than a pixel) render without errors.
-TEST(CoreScenes, RenderAtTinyAndOddSizes) {
+TEST(Catalog, RenderAtTinyAndOddSizes) {
     const int sizes[][2] = {{1, 1}, {2, 1}, {1, 3}, {5, 2}, {3, 97}, {131, 7}};
-    for (const CoreScene& s : coreScenes()) {
+    for (const CatalogEntry& e : catalog()) {
+        Result<Params> p = Params::make(e.params, {}, e.stillTime);
+        ASSERT_TRUE(p.ok()) << e.name << ": " << p.error().toString();
         for (const auto& wh : sizes) {
-            Result<Image> img = renderCoreScene(s, wh[0], wh[1], SceneParams{});
-            ASSERT_TRUE(img.ok()) << s.name << " at " << wh[0] << "x" << wh[1] << ": "
+            Result<Image> img = renderEntry(e, wh[0], wh[1], *p);
+            ASSERT_TRUE(img.ok()) << e.name << " at " << wh[0] << "x" << wh[1] << ": "
                                   << img.error().toString();
             EXPECT_EQ(img->width, wh[0]);
             EXPECT_EQ(img->height, wh[1]);
@@ -176,19 +253,17 @@ TEST(CoreScenes, RenderAtTinyAndOddSizes) {
     }
 }
 
-class GoldenImage : public testing::TestWithParam<std::string> {};
+class GoldenImage : public testing::TestWithParam<const CatalogEntry*> {};
 
 TEST_P(GoldenImage, MatchesReference) {
-    const std::string& name = GetParam();
-    const CoreScene* scene = findCoreScene(name);
-    ASSERT_NE(scene, nullptr);
-    SceneParams params;
-    params.timeSeconds = GoldenTime;
-    Result<Image> actual = renderCoreScene(*scene, GoldenWidth, GoldenHeight, params);
+    const CatalogEntry& entry = *GetParam();
+    const std::string& name = entry.name;
+    Result<Image> actual = renderGolden(entry);
     ASSERT_TRUE(actual.ok()) << actual.error().toString();
 
     const std::string expectedPath = goldenPath(name);
-    if (updating()) {
+    if (updateMode() == Update::All ||
+        (updateMode() == Update::Missing && !std::filesystem::exists(expectedPath))) {
         Status s = writePng(expectedPath, *actual);
         ASSERT_TRUE(s.ok()) << s.error().toString();
         std::printf("updated %s\n", expectedPath.c_str());
@@ -211,12 +286,13 @@ TEST_P(GoldenImage, MatchesReference) {
     Result<Image> expected = readPng(expectedPath);
     if (!expected) {
         FAIL() << expected.error().toString() << "\nactual image: " << save(*actual, ".actual.png")
-               << "\nto create the golden image run the test with SOFTGL_UPDATE_GOLDEN=1";
+               << "\nto create the golden image run the test with SOFTGL_UPDATE_GOLDEN=missing";
     }
     if (expected->width != actual->width || expected->height != actual->height) {
         FAIL() << expectedPath << " is " << expected->width << "x" << expected->height
                << " but the render is " << actual->width << "x" << actual->height
-               << "\nactual image: " << save(*actual, ".actual.png");
+               << "\nactual image: " << save(*actual, ".actual.png")
+               << "\nif the entry's default size changed, rerun with SOFTGL_UPDATE_GOLDEN=1";
     }
     int maxDiff = 0;
     Image diff;
@@ -233,15 +309,15 @@ TEST_P(GoldenImage, MatchesReference) {
     }
 }
 
-std::vector<std::string> sceneNames() {
-    std::vector<std::string> names;
-    for (const CoreScene& s : coreScenes()) names.emplace_back(s.name);
-    return names;
+std::vector<const CatalogEntry*> entries() {
+    std::vector<const CatalogEntry*> r;
+    for (const CatalogEntry& e : catalog()) r.push_back(&e);
+    return r;
 }
 
-INSTANTIATE_TEST_SUITE_P(CoreScenes, GoldenImage, testing::ValuesIn(sceneNames()),
-                         [](const testing::TestParamInfo<std::string>& param) {
-                             return testName(param.param);
+INSTANTIATE_TEST_SUITE_P(Catalog, GoldenImage, testing::ValuesIn(entries()),
+                         [](const testing::TestParamInfo<const CatalogEntry*>& param) {
+                             return testName(*param.param);
                          });
 
 }  // namespace

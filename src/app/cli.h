@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: MIT
-// The softgl command line (CLI11): `softgl list`, `softgl render NAME`, `softgl gallery`.
-// Each subcommand is one Command object in cli.cpp, so adding one (animate, view, pick, ...)
-// means one more class and one more line in runCli. Errors are reported as a single line
-// on the error stream and a non-zero exit status; nothing here exits or aborts.
+// The softgl command line (CLI11): list, render, animate, view, pick and gallery over the
+// catalog (app/catalog.h). Each subcommand is one Command object in cli.cpp. Errors are
+// reported as a single "softgl: error: ..." line on the error stream and a non-zero exit
+// status (2 for bad arguments, 1 when well-formed work fails); nothing here exits or aborts.
 #pragma once
 
 #include <ostream>
 #include <string_view>
 
+#include "math/vec.h"
 #include "util/error.h"
 
 namespace sgl {
@@ -30,9 +31,17 @@ struct ImageSize {
 /// Parses "WxH" (decimal, 'x' or 'X' between, no spaces), each side in 1..MaxImageSide.
 Result<ImageSize> parseImageSize(std::string_view text);
 
+/// Parses "X,Y" (two finite decimal numbers, no spaces), e.g. the window pixel of --at.
+Result<vec2> parsePoint(std::string_view text);
+
+/// The size `softgl gallery` gives an entry's animation: half its still size (at least 1
+/// pixel a side), so that the GIFs stay small and quick to encode.
+ImageSize gallerySizeOfAnimation(ImageSize still);
+
 /// Runs softgl with the given arguments (argv[0] is the program name). Normal output goes
-/// to `out` (and --help text), error lines to `err`. Returns ExitOk, ExitFailure or
-/// ExitUsage.
+/// to `out` (and --help text), error lines and progress to `err` (a progress bar when `err`
+/// is std::cerr on a terminal, otherwise a few plain lines). Returns ExitOk, ExitFailure
+/// or ExitUsage.
 int runCli(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
 
 }  // namespace sgl

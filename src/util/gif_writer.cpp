@@ -15,7 +15,7 @@ namespace {
 
 /// Packs LZW codes least significant bit first, as GIF stores them (spec appendix F).
 class BitPacker {
-public:
+  public:
     explicit BitPacker(std::vector<uint8_t>& out) : out_(out) {}
 
     void put(uint32_t code, int bits) {
@@ -34,7 +34,7 @@ public:
         count_ = 0;
     }
 
-private:
+  private:
     std::vector<uint8_t>& out_;
     uint64_t acc_ = 0;
     int count_ = 0;
@@ -43,7 +43,7 @@ private:
 /// The encoder's string table: (prefix code, next index) -> code, open addressing. At most
 /// 4096 - 258 strings live in it between clears, so 8192 slots keep it under half full.
 class StringTable {
-public:
+  public:
     static constexpr int Slots = 8192;
 
     StringTable() { clear(); }
@@ -65,9 +65,11 @@ public:
         codes_[s] = int16_t(code);
     }
 
-private:
+  private:
     static constexpr uint32_t Empty = 0xFFFFFFFFu;
-    static uint32_t makeKey(int prefix, int index) { return uint32_t(prefix) << 8 | uint32_t(index); }
+    static uint32_t makeKey(int prefix, int index) {
+        return uint32_t(prefix) << 8 | uint32_t(index);
+    }
     // Fibonacci hashing: the top 13 bits of key * 2^32 / phi.
     static uint32_t slotOf(uint32_t key) { return (key * 2654435769u) >> (32 - 13); }
 
@@ -146,8 +148,8 @@ uint32_t packRgb(const uint8_t* p) { return uint32_t(p[0]) << 16 | uint32_t(p[1]
 /// A box of median cut: a range of the colour list.
 struct Box {
     size_t begin, end;
-    int axis = 0;   ///< the channel with the largest spread
-    int spread = 0; ///< max - min on that channel
+    int axis = 0;    ///< the channel with the largest spread
+    int spread = 0;  ///< max - min on that channel
     uint64_t pixels = 0;
 };
 
@@ -270,8 +272,7 @@ void putBytes(std::vector<uint8_t>& out, const char* s) {
 
 }  // namespace
 
-GifEncoder::GifEncoder(int width, int height, GifOptions options)
-    : width_(width), height_(height) {
+GifEncoder::GifEncoder(int width, int height, GifOptions options) : width_(width), height_(height) {
     CHECK(width >= 1 && width <= MaxGifSide);
     CHECK(height >= 1 && height <= MaxGifSide);
     CHECK_GE(options.loopCount, -1);

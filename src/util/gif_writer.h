@@ -31,7 +31,7 @@ constexpr int MaxGifDelay = 65535;
 /// Builds a GIF in memory. Construct, addFrame() one or more times, finish(); takeBytes()
 /// hands over what was produced so far (so a writer can stream frame by frame).
 class GifEncoder {
-public:
+  public:
     /// A width x height animation (1..MaxGifSide each; CHECK).
     GifEncoder(int width, int height, GifOptions options = {});
 
@@ -51,7 +51,7 @@ public:
     int height() const { return height_; }
     int frameCount() const { return frames_; }
 
-private:
+  private:
     int width_, height_;
     int frames_ = 0;
     bool finished_ = false;
@@ -60,7 +60,7 @@ private:
 
 /// Streams a GIF to a file as frames arrive, so long animations never sit in memory.
 class GifWriter {
-public:
+  public:
     /// Creates (truncates) `path`. Errors name the path.
     static Result<GifWriter> create(const std::string& path, int width, int height,
                                     GifOptions options = {});
@@ -72,7 +72,7 @@ public:
 
     const std::string& path() const { return path_; }
 
-private:
+  private:
     GifWriter(std::string path, std::ofstream file, GifEncoder encoder);
     Status flush();
 

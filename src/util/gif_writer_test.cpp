@@ -31,8 +31,8 @@ Decoded decode(const std::vector<uint8_t>& bytes) {
     Decoded d;
     int* delays = nullptr;
     int w = 0, h = 0, n = 0, comp = 0;
-    stbi_uc* data = stbi_load_gif_from_memory(bytes.data(), int(bytes.size()), &delays, &w, &h,
-                                              &n, &comp, 4);
+    stbi_uc* data =
+        stbi_load_gif_from_memory(bytes.data(), int(bytes.size()), &delays, &w, &h, &n, &comp, 4);
     if (!data) {
         ADD_FAILURE() << "stb_image: " << stbi_failure_reason();
         return d;
@@ -61,7 +61,8 @@ std::vector<uint8_t> encode(const std::vector<Image>& frames, int delayCs = 10,
 int maxDifference(const Image& a, const Image& decoded) {
     int d = 0;
     for (size_t i = 0; i < a.rgba.size(); i += 4) {
-        for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(a.rgba[i + c]) - int(decoded.rgba[i + c])));
+        for (int c = 0; c < 3; ++c)
+            d = std::max(d, std::abs(int(a.rgba[i + c]) - int(decoded.rgba[i + c])));
         if (decoded.rgba[i + 3] != 255) return 1000;
     }
     return d;
@@ -131,7 +132,8 @@ TEST(GifEncoder, FramesWithFewColorsAreExact) {
 // Several frames of different content keep their order, pixels and delays.
 TEST(GifEncoder, AnimationFramesAndDelays) {
     std::vector<Image> frames;
-    for (int i = 0; i < 5; ++i) frames.push_back(randomPalette(17, 9, 5 + i * 40, uint32_t(100 + i)));
+    for (int i = 0; i < 5; ++i)
+        frames.push_back(randomPalette(17, 9, 5 + i * 40, uint32_t(100 + i)));
     const Decoded d = decode(encode(frames, 7));
     ASSERT_EQ(d.frames.size(), frames.size());
     for (size_t i = 0; i < frames.size(); ++i) {
@@ -160,7 +162,8 @@ TEST(GifEncoder, ManyColorsWithinQuantisationError) {
     // And on average much closer.
     double sum = 0;
     for (size_t i = 0; i < img.rgba.size(); i += 4)
-        for (int c = 0; c < 3; ++c) sum += std::abs(int(img.rgba[i + c]) - int(d.frames[0].rgba[i + c]));
+        for (int c = 0; c < 3; ++c)
+            sum += std::abs(int(img.rgba[i + c]) - int(d.frames[0].rgba[i + c]));
     EXPECT_LT(sum / double(img.width * img.height * 3), 4.0);
 }
 
@@ -233,7 +236,8 @@ TEST(GifQuantize, FewColorsMapExactly) {
     EXPECT_EQ(q.paletteRgb.size(), 9u);
     ASSERT_EQ(q.indices.size(), 100u);
     for (size_t i = 0; i < q.indices.size(); ++i)
-        for (int c = 0; c < 3; ++c) EXPECT_EQ(q.paletteRgb[q.indices[i] * 3 + c], img.rgba[i * 4 + c]);
+        for (int c = 0; c < 3; ++c)
+            EXPECT_EQ(q.paletteRgb[q.indices[i] * 3 + c], img.rgba[i * 4 + c]);
 }
 
 TEST(GifWriter, StreamsToAFile) {
@@ -242,10 +246,12 @@ TEST(GifWriter, StreamsToAFile) {
     Result<GifWriter> w = GifWriter::create(path, 8, 4);
     ASSERT_TRUE(w.ok()) << w.error().toString();
     EXPECT_FALSE(w->addFrame(solid(4, 4, 0, 0, 0), 5).ok());  // wrong size
-    for (int i = 0; i < 3; ++i) ASSERT_TRUE(w->addFrame(solid(8, 4, uint8_t(i * 80), 0, 0), 5).ok());
+    for (int i = 0; i < 3; ++i)
+        ASSERT_TRUE(w->addFrame(solid(8, 4, uint8_t(i * 80), 0, 0), 5).ok());
     ASSERT_TRUE(w->close().ok());
     std::ifstream f(path, std::ios::binary);
-    const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(f)),
+                                     std::istreambuf_iterator<char>());
     const Decoded d = decode(bytes);
     ASSERT_EQ(d.frames.size(), 3u);
     EXPECT_EQ(d.frames[2].rgba[0], 160);
