@@ -227,6 +227,42 @@ LineOutcome linesOverFace(DepthFormat format, const Projection& p, bool offsetFa
     return out;
 }
 
+TEST(DepthPrecision, PolygonOffsetIsFactorTimesSlopePlusUnitsSteps) {
+    // GL 4.6 §14.6.5: o = factor * max(|dz/dx|, |dz/dy|) + units * r, with r one step of a
+    // fixed-point format and 2^(e - 23) for float (e the exponent of the largest z).
+    constexpr int N = 64;
+    const Viewport vp{0, 0, N, N};
+    Renderer r;
+    ClipSpaceProgram prog;
+    for (DepthFormat f : {DepthFormat::D16, DepthFormat::D24S8, DepthFormat::D32F}) {
+        Framebuffer fb = std::move(Framebuffer::create(N, N, f).value());
+        PipelineState st = harness::fullViewport(fb);
+        st.depthTest = true;
+        st.depthFunc = CompareFunc::Always;
+        for (const auto& [factor, units] : {std::pair{0.0f, 1.0f}, {0.0f, 3.0f}, {0.0f, -2.0f},
+                                            {1.0f, 0.0f}, {2.0f, 1.0f}, {-1.0f, 0.0f}}) {
+            st.polygonOffset = {factor, units, true, false, false};
+            // Window depth 0.5 + (x - 32) / 256 (0.375 .. 0.625): dz/dx = 1/256, dz/dy = 0.
+            std::vector<vec4> pos;
+            for (const auto& [x, y] : {std::pair{0.0, 0.0}, {64.0, 0.0}, {64.0, 64.0}, {0.0, 0.0}, {64.0, 64.0}, {0.0, 64.0}})
+                pos.push_back(harness::ndcFromWindow(vp, x, y, 0.5 + (x - 32) / 256));
+            fb.clearDepth(1.0);
+            DrawCall dc;
+            dc.count = 6;
+            ASSERT_TRUE(r.draw(fb, st, prog, harness::makeAttribs(pos), dc).ok());
+            // r: D32F's largest vertex z is 0.625, exponent -1, so 2^-24.
+            const double step = f == DepthFormat::D16 ? 1.0 / 65535 : f == DepthFormat::D24S8 ? 1.0 / 16777215
+                                                                                           : std::ldexp(1.0, -24);
+            for (int x : {3, 31, 60}) {
+                const double z = 0.5 + (x + 0.5 - 32) / 256 + factor / 256.0 + units * step;
+                EXPECT_TRUE(ref::depthKeyMatches(f, fb.depthKey(x, 17), z))
+                    << "bits " << depthBits(f) << " factor " << factor << " units " << units << " x " << x
+                    << ": key " << fb.depthKey(x, 17) << ", expected " << depthToKey(f, z);
+            }
+        }
+    }
+}
+
 TEST(DepthPrecision, PolygonOffsetOnTheFaceRemovesLineFighting) {
     for (DepthFormat f : {DepthFormat::D16, DepthFormat::D24S8, DepthFormat::D32F}) {
         const LineOutcome without = linesOverFace(f, Good, false, false, false,
