@@ -2,7 +2,6 @@
 // The wireframe pipeline of A3 tasks 1-4 (a3_tasks.h): the students' CPU projection (matrix,
 // divide by z or w, the skeleton's viewports) and the drawing of the resulting canvas-2D
 // segments with the raster line rasterizer.
-#include <cstring>
 
 #include "app/a3_tasks.h"
 #include "math/transform.h"
