@@ -20,6 +20,13 @@ const vec4 White{1.0f, 1.0f, 1.0f, 1.0f};
 const vec4 Black{0.0f, 0.0f, 0.0f, 1.0f};
 const vec3 Orange{1.0f, 0.7f, 0.0f};
 
+/// Sets pixel (x, y) (window coordinates) to black if it is inside fb.
+void blacken(Framebuffer& fb, int x, int y) {
+    if (x < 0 || y < 0 || x >= fb.width() || y >= fb.height()) return;
+    uint8_t* p = fb.color(x, y);
+    p[0] = p[1] = p[2] = 0;
+}
+
 Status checkNearFar(float zNear, float zFar) {
     if (!(zNear > 0.0f)) return Error(stringPrintf("znear=%g: must be positive", double(zNear)));
     if (!(zFar > zNear))
@@ -238,10 +245,7 @@ Status renderDepthRangeLecture(Framebuffer& fb, const Params& params) {
                  vec3(0.0f), s);
     }
     // The panel border.
-    for (int y = 0; y < fb.height(); ++y) {
-        uint8_t* p = fb.color(fb.width() / 2, y);
-        p[0] = p[1] = p[2] = 0;
-    }
+    for (int y = 0; y < fb.height(); ++y) blacken(fb, fb.width() / 2, y);
     return Ok{};
 }
 
@@ -359,10 +363,10 @@ Status renderPainter(Framebuffer& fb, const Params& params) {
             std::string text = col == 0 ? "PAINTER'S ALGORITHM" : "Z-BUFFER";
             if (col == 0) text += std::string("\n") + cases[size_t(row)].label;
             drawText(fb, at.x + 3 * s, at.y + 3 * s, text, vec3(0.0f), s);
-            for (int x = r.x; x < r.x + r.width; ++x) fb.color(x, r.y)[0] = fb.color(x, r.y)[1] =
-                fb.color(x, r.y)[2] = 0;
-            for (int y = r.y; y < r.y + r.height; ++y) fb.color(r.x, y)[0] = fb.color(r.x, y)[1] =
-                fb.color(r.x, y)[2] = 0;
+            // Black borders along the panel's bottom and left edges (empty panels have none).
+            if (r.width <= 0 || r.height <= 0) continue;
+            for (int x = r.x; x < r.x + r.width; ++x) blacken(fb, x, r.y);
+            for (int y = r.y; y < r.y + r.height; ++y) blacken(fb, r.x, y);
         }
     return Ok{};
 }

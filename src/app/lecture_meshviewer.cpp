@@ -31,16 +31,20 @@ const vec4 White{1.0f, 1.0f, 1.0f, 1.0f};
 const char* BuiltinTorus = "builtin:torus";
 
 /// A torus (major radius 1, minor 0.4, 32 x 16 quads split into triangles) standing in for a
-/// missing bunny: closed, genus 1 (V - E + F = 0).
+/// missing bunny: closed, genus 1 (V - E + F = 0). Its axis is tilted 60 degrees from +y
+/// towards +z, so that the default camera (on +z) sees the hole.
 Mesh builtinTorus() {
     Mesh m;
     const int nu = 32, nv = 16;
+    const double tilt = PiD / 3.0;
     for (int i = 0; i < nu; ++i)
         for (int j = 0; j < nv; ++j) {
             const double u = 2.0 * PiD * i / nu, v = 2.0 * PiD * j / nv;
             const double r = 1.0 + 0.4 * std::cos(v);
-            m.positions.push_back(
-                vec3(float(r * std::cos(u)), float(0.4 * std::sin(v)), float(-r * std::sin(u))));
+            const double x = r * std::cos(u), y = 0.4 * std::sin(v), z = -r * std::sin(u);
+            // Rotate about x by `tilt`.
+            m.positions.push_back(vec3(float(x), float(y * std::cos(tilt) - z * std::sin(tilt)),
+                                       float(y * std::sin(tilt) + z * std::cos(tilt))));
         }
     auto at = [&](int i, int j) { return uint32_t((i % nu) * nv + (j % nv)); };
     for (int i = 0; i < nu; ++i)

@@ -288,7 +288,7 @@ Status renderInterpolation(Framebuffer& fb, const Params& params) {
         const ivec2 at = panelTopLeft(fb, plots[p]);
         drawText(fb, at.x + 4 * textScale, at.y + 2 * textScale, plotLabels[p], ink, textScale);
     }
-    for (int x = 0; x < fb.width(); ++x) {
+    for (int x = 0; x < fb.width() && plotHeight < fb.height(); ++x) {
         uint8_t* c = fb.color(x, plotHeight);
         c[0] = c[1] = c[2] = 160;
     }

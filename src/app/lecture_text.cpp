@@ -107,7 +107,7 @@ void toRgba(const vec3& c, uint8_t out[4]) {
 
 }  // namespace
 
-int textScaleFor(int height) { return height > 300 ? 2 : 1; }
+int textScaleFor(int height) { return height > 300 ? 2 : (height >= 180 ? 1 : 0); }
 
 int textWidth(std::string_view text, int scale) {
     int longest = 0, current = 0;
@@ -130,7 +130,7 @@ int textHeight(std::string_view text, int scale) {
 
 void drawText(Framebuffer& fb, int x, int yFromTop, std::string_view text, const vec3& rgb,
               int scale, const vec3* backdrop) {
-    scale = std::max(scale, 1);
+    if (scale <= 0) return;
     if (backdrop) {
         uint8_t b[4];
         toRgba(*backdrop, b);
