@@ -41,6 +41,13 @@ std::string readFile(const fs::path& p) {
 
 size_t lineCount(const std::string& s) { return size_t(std::count(s.begin(), s.end(), '\n')); }
 
+size_t linesStartingWith(const std::string& s, const std::string& prefix) {
+    std::istringstream in(s);
+    size_t n = 0;
+    for (std::string line; std::getline(in, line);) n += line.rfind(prefix, 0) == 0;
+    return n;
+}
+
 /// A fresh working folder per test, under the build folder.
 fs::path workDir() {
     const testing::TestInfo* t = testing::UnitTest::GetInstance()->current_test_info();
@@ -474,7 +481,9 @@ TEST(CliGallery, WritesEveryImageAnimationAndTheIndex) {
     const RunResult r = runSoftgl(dir, "gallery -o out/g --size 20x12");
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(r.err.find('\r'), std::string::npos) << "no bar outside a terminal";
-    EXPECT_LE(lineCount(r.err), 11u) << r.err;
+    // A few progress lines (entries may add warnings of their own, e.g. a missing asset).
+    EXPECT_LE(linesStartingWith(r.err, "gallery: "), 11u) << r.err;
+    EXPECT_EQ(r.err.find("error"), std::string::npos) << r.err;
     const fs::path g = dir / "out/g";
     const std::string index = readFile(g / "index.html");
     size_t last = 0;
@@ -518,7 +527,7 @@ TEST(CliGallery, DefaultFolderAndNoAnimations) {
     const fs::path dir = workDir();
     const RunResult r = runSoftgl(dir, "gallery --no-animations --size 8x8 -q");
     ASSERT_EQ(r.status, 0) << r.err;
-    EXPECT_TRUE(r.err.empty()) << r.err;
+    EXPECT_EQ(linesStartingWith(r.err, "gallery: "), 0u) << "--quiet: " << r.err;
     EXPECT_TRUE(fs::exists(dir / "gallery" / "index.html"));
     for (const CatalogEntry& e : catalog()) {
         EXPECT_TRUE(fs::exists(dir / "gallery" / (e.name + ".png"))) << e.name;

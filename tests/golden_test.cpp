@@ -253,11 +253,14 @@ TEST(Catalog, RenderAtTinyAndOddSizes) {
     }
 }
 
-class GoldenImage : public testing::TestWithParam<const CatalogEntry*> {};
+// Parameterised by entry name, so that gtest prints the name.
+class GoldenImage : public testing::TestWithParam<std::string> {};
 
 TEST_P(GoldenImage, MatchesReference) {
-    const CatalogEntry& entry = *GetParam();
-    const std::string& name = entry.name;
+    const std::string& name = GetParam();
+    const CatalogEntry* found = findEntry(name);
+    ASSERT_NE(found, nullptr);
+    const CatalogEntry& entry = *found;
     Result<Image> actual = renderGolden(entry);
     ASSERT_TRUE(actual.ok()) << actual.error().toString();
 
@@ -309,15 +312,15 @@ TEST_P(GoldenImage, MatchesReference) {
     }
 }
 
-std::vector<const CatalogEntry*> entries() {
-    std::vector<const CatalogEntry*> r;
-    for (const CatalogEntry& e : catalog()) r.push_back(&e);
+std::vector<std::string> entryNames() {
+    std::vector<std::string> r;
+    for (const CatalogEntry& e : catalog()) r.push_back(e.name);
     return r;
 }
 
-INSTANTIATE_TEST_SUITE_P(Catalog, GoldenImage, testing::ValuesIn(entries()),
-                         [](const testing::TestParamInfo<const CatalogEntry*>& param) {
-                             return testName(*param.param);
+INSTANTIATE_TEST_SUITE_P(Catalog, GoldenImage, testing::ValuesIn(entryNames()),
+                         [](const testing::TestParamInfo<std::string>& param) {
+                             return testName(*findEntry(param.param));
                          });
 
 }  // namespace
