@@ -7,6 +7,7 @@
 #include <climits>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "raster/pipeline.h"
 #include "reference_raster.h"
@@ -275,6 +276,47 @@ TEST_F(BadInput, HugeCoordinatesDoNotCrash) {
         }
     }
     // Whether the image is right at these magnitudes is clipping_test.cpp's concern.
+}
+
+TEST(BadInputSizes, TinyAndOddFramebuffersStayInBounds) {
+    // Quads straddle the framebuffer edge at odd sizes; wide lines and big points reach far
+    // past it. Everything must stay inside the buffers (run under ASan) and match the
+    // reference for triangles.
+    std::mt19937 rng(41);
+    auto uni = [&](float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); };
+    std::vector<vec4> pos;
+    for (int i = 0; i < 300; ++i) pos.push_back(vec4(uni(-1.5f, 1.5f), uni(-1.5f, 1.5f), uni(-1, 1), 1));
+    Renderer r;
+    ClipSpaceProgram prog;
+    for (const auto& [w, h] : {std::pair{1, 1}, {2, 1}, {1, 3}, {5, 2}, {3, 97}, {131, 7}, {65, 1}, {1, 129}}) {
+        for (DepthFormat f : {DepthFormat::None, DepthFormat::D16, DepthFormat::D24S8, DepthFormat::D32F}) {
+            Framebuffer fb = std::move(Framebuffer::create(w, h, f).value());
+            PipelineState st = harness::fullViewport(fb);
+            st.depthTest = f != DepthFormat::None;
+            st.lineWidth = 9;
+            st.pointSize = 17;
+            fb.clearColor(vec4(0, 0, 0, 0));
+            fb.clearDepth(1.0);
+            for (Topology t : {Topology::Triangles, Topology::Lines, Topology::Points, Topology::TriangleStrip}) {
+                DrawCall dc;
+                dc.topology = t;
+                dc.count = uint32_t(pos.size());
+                ASSERT_TRUE(r.draw(fb, st, prog, harness::makeAttribs(pos), dc).ok()) << w << "x" << h;
+            }
+            // One triangle alone against the reference.
+            fb.clearColor(vec4(0, 0, 0, 0));
+            const std::vector<vec4> tri = {pos[0], pos[1], pos[2]};
+            st.depthTest = false;
+            DrawCall dc;
+            dc.count = 3;
+            ASSERT_TRUE(r.draw(fb, st, prog, harness::makeAttribs(tri), dc).ok());
+            const ref::WinVertex wv[3] = {harness::windowOfNdc(st.viewport, tri[0]),
+                                          harness::windowOfNdc(st.viewport, tri[1]),
+                                          harness::windowOfNdc(st.viewport, tri[2])};
+            EXPECT_EQ(size_t(harness::countRed(fb, 255)), ref::rasterTriangle(wv, harness::boundsOf(fb)).size())
+                << w << "x" << h;
+        }
+    }
 }
 
 TEST_F(BadInput, BadFramebufferSizesAreErrors) {
