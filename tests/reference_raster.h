@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
-// The test oracle: a slow reference rasterizer written from the rules in words, independent of
-// src/raster's setup, clipper and tile rasterizer (it shares only math/ types, the depth key
-// mapping of raster/depth_format.h and the state enums of raster/state.h). Every pixel is
-// decided by a plain loop over the bounding box with exact integer edge functions, so it can be
-// read and checked by hand. Below it, in namespace sgl::harness, are the helpers the tests use
-// to drive the real pipeline (a pass-through program, attribute set-up, image dumps).
+// The test oracle: a slow reference rasterizer written from the rules in words
+// (docs/ARCHITECTURE.md: 1/256 snapping with ties to even, the left/bottom fill rule, depth as
+// sum(lambda_i z_i)), independent of src/raster's setup, clipper and tile rasterizer: it shares
+// only math/ types, the depth keys of raster/depth_format.h and the enums of raster/state.h.
+// Every pixel is decided by a plain loop over the bounding box with exact integer edge
+// functions, so it can be checked by hand; clip-space input goes through its own
+// Sutherland-Hodgman clipper, or, for huge coordinates, a per-pixel ray cast. Below it, in
+// namespace sgl::harness, are the helpers the tests use to drive the real pipeline.
 #pragma once
 
 #include <cstdint>
