@@ -88,16 +88,28 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
     if (clip.empty()) return stats;
 
     // Vertex processing: each element's slot in shaded_, InvalidSlot when out of range.
-    elements_.resize(call.count);
     uint32_t unwritten = 0;
+    Topology topology = call.topology;
+    uint64_t missing = 0;  // primitives that use vertices past the arrays (non-indexed)
     if (call.indexType == IndexType::None) {
+        // Only vertices inside the arrays are shaded and assembled; the primitives the rest
+        // would have formed are dropped and counted, without allocating per missing element
+        // (a count of 2^32 - 1 costs nothing). A loop cut short is not closed.
         const uint64_t end = uint64_t(call.first) + call.count;
         const uint32_t valid =
             uint32_t(std::min<uint64_t>(end, attribs.vertexCount) -
                      std::min<uint64_t>(call.first, std::min<uint64_t>(end, attribs.vertexCount)));
+        missing = primitiveCount(topology, call.count) - primitiveCount(topology, valid);
+        if (valid < call.count && topology == Topology::LineLoop) {
+            topology = Topology::LineStrip;
+            missing = primitiveCount(Topology::LineLoop, call.count) -
+                      primitiveCount(Topology::LineStrip, valid);
+        }
         unwritten = shadeVertexRange(program, attribs, call.first, valid, layout.count, shaded_);
-        for (uint32_t i = 0; i < call.count; ++i) elements_[i] = i < valid ? i : InvalidSlot;
+        elements_.resize(valid);
+        for (uint32_t i = 0; i < valid; ++i) elements_[i] = i;
     } else {
+        elements_.resize(call.count);
         std::vector<uint32_t> used;
         used.reserve(call.count);
         for (uint32_t i = 0; i < call.count; ++i) {
@@ -111,8 +123,9 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
     }
 
     // Primitive assembly: invalid slots are mapped to a vertex past the end and dropped below.
-    assemblePrimitives(call.topology, state.provokingVertex, elements_, primitives_);
-    stats.primitives = primitives_.size();
+    assemblePrimitives(topology, state.provokingVertex, elements_, primitives_);
+    stats.primitives = primitives_.size() + missing;
+    stats.invalid = missing;
 
     Batch b;
     b.state = &state;
@@ -128,7 +141,7 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
     lines_.clear();
     points_.clear();
 
-    const int nv = verticesPerPrimitive(call.topology);
+    const int nv = verticesPerPrimitive(topology);
     const float lineWidth = state.lineWidth;
     for (const AssembledPrimitive& p : primitives_) {
         bool ok = true;

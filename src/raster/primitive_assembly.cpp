@@ -16,6 +16,19 @@ int verticesPerPrimitive(Topology t) {
     return 3;
 }
 
+uint64_t primitiveCount(Topology t, uint64_t n) {
+    switch (t) {
+        case Topology::Points: return n;
+        case Topology::Lines: return n / 2;
+        case Topology::LineStrip: return n >= 1 ? n - 1 : 0;
+        case Topology::LineLoop: return n >= 2 ? n : 0;
+        case Topology::Triangles: return n / 3;
+        case Topology::TriangleStrip:
+        case Topology::TriangleFan: return n >= 2 ? n - 2 : 0;
+    }
+    return 0;
+}
+
 void assemblePrimitives(Topology topology, ProvokingVertex provoking,
                         const std::vector<uint32_t>& s, std::vector<AssembledPrimitive>& out) {
     out.clear();

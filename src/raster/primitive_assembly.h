@@ -20,6 +20,9 @@ struct AssembledPrimitive {
 /// Number of vertices per primitive of a topology (1, 2 or 3).
 int verticesPerPrimitive(Topology t);
 
+/// Number of primitives `n` vertices of a topology form (GL 4.6 §10.1).
+uint64_t primitiveCount(Topology t, uint64_t n);
+
 /// Assembles `slots` (one per element of the draw, in draw order) into primitives.
 /// Incomplete trailing primitives are ignored, as GL does.
 void assemblePrimitives(Topology topology, ProvokingVertex provoking,

@@ -131,6 +131,31 @@ TEST_F(BadInput, OutOfRangeIndicesAreDroppedAndCounted) {
     }
 }
 
+// A non-indexed count far past the arrays costs no memory per missing element: the missing
+// primitives are counted, not materialised, and a loop cut short is not closed.
+TEST_F(BadInput, HugeNonIndexedCountsAreCountedNotAllocated) {
+    const std::vector<vec4> pos = LeftHalf;
+    Result<DrawStats> r = draw(pos, Topology::Triangles, nullptr, 0xffffffffu);
+    ASSERT_TRUE(r.ok()) << r.error().toString();
+    EXPECT_EQ(r->primitives, 0xffffffffull / 3);
+    EXPECT_EQ(r->invalid, 0xffffffffull / 3 - 2);
+    EXPECT_EQ(lit(), 16 * 32);
+    clear();
+    r = draw(pos, Topology::TriangleStrip, nullptr, 0xffffffffu);
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(r->primitives, 0xffffffffull - 2);
+    EXPECT_EQ(r->invalid, 0xffffffffull - 2 - 4);
+    // A loop of 4 vertices of which 3 exist: the 2 lines between them are drawn, the lines
+    // to and from the missing vertex (including the closing one) are dropped.
+    clear();
+    const std::vector<vec4> three(pos.begin(), pos.begin() + 3);
+    r = draw(three, Topology::LineLoop, nullptr, 4);
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(r->primitives, 4u);
+    EXPECT_EQ(r->invalid, 2u);
+    EXPECT_GT(lit(), 0);
+}
+
 TEST_F(BadInput, IndexedDrawWithoutIndicesIsAnError) {
     DrawCall dc;
     dc.count = 3;
