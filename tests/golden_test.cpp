@@ -44,7 +44,7 @@ GoldenSize goldenSize(const CatalogEntry& e) {
 
 /// The image of `e` the golden test compares: golden size, still time, default parameters.
 Result<Image> renderGolden(const CatalogEntry& e) {
-    Result<Params> params = Params::make(e.params, {}, e.stillTime);
+    Result<Params> params = Params::make(e.params, e.goldenSettings, e.stillTime);
     if (!params) return params.error();
     const GoldenSize size = goldenSize(e);
     return renderEntry(e, size.width, size.height, *params);

@@ -75,6 +75,9 @@ struct CatalogEntry {
     double stillTime = 0.0;          ///< the time of the gallery's still image, seconds
     double animationSeconds = 0.0;   ///< gallery animation length; 0 means still only
     std::vector<ParamSpec> params;
+    /// --set values the golden-image test renders with, to pin inputs that would otherwise
+    /// depend on the environment (the meshviewer's default mesh is a fetched file).
+    std::vector<std::pair<std::string, std::string>> goldenSettings;
     /// Clears and draws all of `fb` (any size; D24S8 depth). Errors are draw errors.
     std::function<Status(Framebuffer& fb, const Params& params)> render;
     /// Optional: which object a click at window pixel `at` (GL convention, origin bottom-left)

@@ -363,6 +363,7 @@ CatalogEntry meshViewerEntry() {
     e.section = "lecture";
     e.defaultWidth = CanvasWidth;
     e.defaultHeight = CanvasHeight;
+    e.goldenSettings = {{"mesh", "builtin:torus"}};  // the bunny is a fetched asset
     e.params.push_back(textParam("mesh", "OBJ or OFF file (relative: working directory, then "
                                          "$SOFTGL_ASSETS_DIR); builtin:torus for the built-in mesh",
                                  DefaultMeshPath));
