@@ -25,7 +25,8 @@ Status renderHello2d(Framebuffer& fb, const Params& params) {
     Result<OrbitCamera> camera = cameraFromParams(params, float(fb.width()));
     if (!camera) return camera.error();
     const float eyeZ = camera->eye.z;
-    if (!(eyeZ > 0.0f)) return Error("eye: z must be positive (the near/far slab is 0.9..1.1 eye z)");
+    if (!(eyeZ > 0.0f))
+        return Error("eye: z must be positive (the near/far slab is 0.9..1.1 eye z)");
     std::unique_ptr<LegacyGL> gl = makeDemoGL(fb);
     gl->clearColor(White);
     gl->clear(true, true);
@@ -194,49 +195,39 @@ int displistTriangleCount(int additions) {
 }
 
 CatalogEntry hello2dEntry() {
-    CatalogEntry e;
-    e.name = "hello2d";
-    e.title = "legacygl: Hello World 2D";
-    e.explanation = "A 2D view through a perspective camera at z = 50 with a near/far slab "
-                    "that follows the zoom: grid, red x and green y axes, a LINE_LOOP and a "
-                    "QUAD (two triangles) with a colour per vertex.";
-    e.section = "lecture";
-    e.defaultWidth = CanvasWidth;
-    e.defaultHeight = CanvasHeight;
+    CatalogEntry e =
+        lectureEntry("hello2d", "legacygl: Hello World 2D",
+                     "A 2D view through a perspective camera at z = 50 with a near/far slab "
+                     "that follows the zoom: grid, red x and green y axes, a LINE_LOOP and a "
+                     "QUAD (two triangles) with a colour per vertex.");
     addCameraParams(e.params, vec3(0, 0, 50), vec3(0, 0, 0), vec3(0, 1, 0));
     e.render = renderHello2d;
     return e;
 }
 
 CatalogEntry hello3dEntry() {
-    CatalogEntry e;
-    e.name = "hello3d";
-    e.title = "legacygl: Hello World 3D";
-    e.explanation = "The 3D camera of the demos (eye (40, 20, 30), 30 degree field of view, "
-                    "depth test on): a grid on the zx plane and one QUAD turned 1.1 rad about y.";
-    e.section = "lecture";
-    e.defaultWidth = CanvasWidth;
-    e.defaultHeight = CanvasHeight;
+    CatalogEntry e =
+        lectureEntry("hello3d", "legacygl: Hello World 3D",
+                     "The 3D camera of the demos (eye (40, 20, 30), 30 degree field of view, "
+                     "depth test on): a grid on the zx plane and one QUAD turned 1.1 rad about y.");
     addCameraParams(e.params, vec3(40, 20, 30), vec3(0, 0, 0), vec3(0, 1, 0));
     e.render = renderHello3d;
     return e;
 }
 
 CatalogEntry displistEntry() {
-    CatalogEntry e;
-    e.name = "displist";
-    e.title = "legacygl: display lists";
-    e.explanation = "A soup of random triangles drawn through a display list: after 'Add "
-                    "Triangles' the cached list still shows the old soup until it is invalidated.";
-    e.section = "lecture";
-    e.defaultWidth = CanvasWidth;
-    e.defaultHeight = CanvasHeight;
+    CatalogEntry e = lectureEntry(
+        "displist", "legacygl: display lists",
+        "A soup of random triangles drawn through a display list: after 'Add "
+        "Triangles' the cached list still shows the old soup until it is invalidated.");
     e.params.push_back(boolParam("use-list", "draw through the display list (the checkbox)", true));
-    e.params.push_back(intParam("added", "times 'Add Triangles' was pressed after the first "
-                                         "draw (each adds 2 (count + 10) triangles)",
+    e.params.push_back(intParam("added",
+                                "times 'Add Triangles' was pressed after the first "
+                                "draw (each adds 2 (count + 10) triangles)",
                                 0, 0, 5));
-    e.params.push_back(boolParam("invalidated", "'Invalidate Display List' pressed after the "
-                                                "additions",
+    e.params.push_back(boolParam("invalidated",
+                                 "'Invalidate Display List' pressed after the "
+                                 "additions",
                                  false));
     e.params.push_back(intParam("seed", "seed of the random triangles", 1, 0, 1000000));
     addCameraParams(e.params, vec3(40, 20, 30), vec3(0, 0, 0), vec3(0, 1, 0));

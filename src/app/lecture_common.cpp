@@ -10,7 +10,8 @@
 
 namespace sgl::lecture {
 
-ParamSpec floatParam(std::string name, std::string description, double def, double min, double max) {
+ParamSpec floatParam(std::string name, std::string description, double def, double min,
+                     double max) {
     ParamSpec s;
     s.name = std::move(name);
     s.kind = ParamSpec::Kind::Float;
@@ -67,11 +68,12 @@ std::string formatVec3(const vec3& v) {
 
 void addCameraParams(std::vector<ParamSpec>& specs, const vec3& eye, const vec3& center,
                      const vec3& up) {
-    specs.push_back(textParam("eye", "camera position x,y,z (world units; the mouse trackball, "
-                                     "pan and zoom move it)",
+    specs.push_back(textParam("eye",
+                              "camera position x,y,z (world units; the mouse trackball, "
+                              "pan and zoom move it)",
                               formatVec3(eye)));
-    specs.push_back(textParam("center", "point the camera looks at, x,y,z (world units)",
-                              formatVec3(center)));
+    specs.push_back(
+        textParam("center", "point the camera looks at, x,y,z (world units)", formatVec3(center)));
     specs.push_back(textParam("up", "camera up direction x,y,z", formatVec3(up)));
 }
 
@@ -102,7 +104,8 @@ bool parseNumbers(const std::string& text, int count, float* out) {
 Result<vec3> parseVec3(const std::string& text, const std::string& key) {
     float v[3];
     if (!parseNumbers(text, 3, v))
-        return Error(stringPrintf("%s=%s: expected three numbers x,y,z", key.c_str(), text.c_str()));
+        return Error(
+            stringPrintf("%s=%s: expected three numbers x,y,z", key.c_str(), text.c_str()));
     return vec3(v[0], v[1], v[2]);
 }
 
@@ -159,13 +162,20 @@ namespace {
 
 LegacyGL::Mode modeOf(Topology t) {
     switch (t) {
-        case Topology::Points: return LegacyGL::Mode::Points;
-        case Topology::Lines: return LegacyGL::Mode::Lines;
-        case Topology::LineStrip: return LegacyGL::Mode::LineStrip;
-        case Topology::LineLoop: return LegacyGL::Mode::LineLoop;
-        case Topology::Triangles: return LegacyGL::Mode::Triangles;
-        case Topology::TriangleStrip: return LegacyGL::Mode::TriangleStrip;
-        case Topology::TriangleFan: return LegacyGL::Mode::TriangleFan;
+        case Topology::Points:
+            return LegacyGL::Mode::Points;
+        case Topology::Lines:
+            return LegacyGL::Mode::Lines;
+        case Topology::LineStrip:
+            return LegacyGL::Mode::LineStrip;
+        case Topology::LineLoop:
+            return LegacyGL::Mode::LineLoop;
+        case Topology::Triangles:
+            return LegacyGL::Mode::Triangles;
+        case Topology::TriangleStrip:
+            return LegacyGL::Mode::TriangleStrip;
+        case Topology::TriangleFan:
+            return LegacyGL::Mode::TriangleFan;
     }
     return LegacyGL::Mode::Triangles;
 }
@@ -183,8 +193,8 @@ void drawGeometry(LegacyGL& gl, const drawutil::DrawGeometry& g) {
     gl.end();
 }
 
-void fillAndLine(LegacyGL& gl, const drawutil::DrawGeometry& fill, const drawutil::DrawGeometry& line,
-                 const vec3& fillColor, const vec3& lineColor) {
+void fillAndLine(LegacyGL& gl, const drawutil::DrawGeometry& fill,
+                 const drawutil::DrawGeometry& line, const vec3& fillColor, const vec3& lineColor) {
     gl.enable(LegacyGL::Cap::PolygonOffsetFill);
     gl.color(fillColor);
     drawGeometry(gl, fill);
@@ -218,6 +228,17 @@ void beginPanel(LegacyGL& gl, const Rect& r, const vec4& clearColor) {
 
 ivec2 panelTopLeft(const Framebuffer& fb, const Rect& r) {
     return {r.x, fb.height() - (r.y + r.height)};
+}
+
+CatalogEntry lectureEntry(std::string name, std::string title, std::string explanation) {
+    CatalogEntry e;
+    e.name = std::move(name);
+    e.title = std::move(title);
+    e.explanation = std::move(explanation);
+    e.section = "lecture";
+    e.defaultWidth = CanvasWidth;
+    e.defaultHeight = CanvasHeight;
+    return e;
 }
 
 }  // namespace sgl::lecture

@@ -51,7 +51,8 @@ Result<OrbitCamera> cameraFromParams(const Params& params, float viewportWidth);
 // ---- Drawing ----
 /// get_legacygl with the demos' registrations: uniforms "modelview" and "projection"
 /// (Matrix4f), attribute "color" (3). `shader` null means the demos' colour shader.
-std::unique_ptr<LegacyGL> makeDemoGL(Framebuffer& fb, std::unique_ptr<LegacyShader> shader = nullptr);
+std::unique_ptr<LegacyGL> makeDemoGL(Framebuffer& fb,
+                                     std::unique_ptr<LegacyShader> shader = nullptr);
 /// mat4.perspective(projection, fovy, aspect of the viewport, near, far) and
 /// camera.lookAt(modelview).
 void setProjectionAndCamera(LegacyGL& gl, float fovyRadians, float zNear, float zFar,
@@ -64,8 +65,8 @@ mat4& modelview(LegacyGL& gl);
 void drawGeometry(LegacyGL& gl, const drawutil::DrawGeometry& g);
 /// drawutil.js's fill_and_line(drawfunc, fill, line) as the 2015 demos use it: the fill with
 /// POLYGON_OFFSET_FILL on, then the outline in `lineColor` with it off.
-void fillAndLine(LegacyGL& gl, const drawutil::DrawGeometry& fill, const drawutil::DrawGeometry& line,
-                 const vec3& fillColor, const vec3& lineColor);
+void fillAndLine(LegacyGL& gl, const drawutil::DrawGeometry& fill,
+                 const drawutil::DrawGeometry& line, const vec3& fillColor, const vec3& lineColor);
 
 /// Copies `from`'s colour into `to` (same size), e.g. after drawing into a framebuffer of
 /// another depth format.
@@ -78,5 +79,8 @@ Rect panelRect(const Framebuffer& fb, int col, int row, int cols, int rows);
 void beginPanel(LegacyGL& gl, const Rect& r, const vec4& clearColor);
 /// The top-left corner of `r` in image pixels (origin top left), for drawText.
 ivec2 panelTopLeft(const Framebuffer& fb, const Rect& r);
+
+/// A catalog entry of the lecture section at the demos' 640x480 canvas size.
+CatalogEntry lectureEntry(std::string name, std::string title, std::string explanation);
 
 }  // namespace sgl::lecture

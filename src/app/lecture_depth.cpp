@@ -30,7 +30,8 @@ void blacken(Framebuffer& fb, int x, int y) {
 Status checkNearFar(float zNear, float zFar) {
     if (!(zNear > 0.0f)) return Error(stringPrintf("znear=%g: must be positive", double(zNear)));
     if (!(zFar > zNear))
-        return Error(stringPrintf("zfar=%g: must be greater than znear=%g", double(zFar), double(zNear)));
+        return Error(
+            stringPrintf("zfar=%g: must be greater than znear=%g", double(zFar), double(zNear)));
     return Ok{};
 }
 
@@ -40,7 +41,7 @@ Status checkNearFar(float zNear, float zFar) {
 /// z-buffer.html's shader: the colour shader plus, when u_show_zbuffer > 0, the grey of
 /// zBufferDemoGrey computed from the interpolated clip position (v_fragCoord = gl_Position).
 class ZBufferShader final : public LegacyShader {
-public:
+  public:
     void bind(const UniformBlock& u, const AttributeSlots& slots) override {
         clipFromObject_ = u.get("projection", mat4()) * u.get("modelview", mat4());
         zNear_ = u.get("znear", 0.0f);
@@ -58,7 +59,8 @@ public:
         p.w = 1.0f;
         out.gl_Position = clipFromObject_ * p;
         out.gl_PointSize = 5.0f;
-        const vec4 c = colorSlot_ >= 0 ? in.attrib[size_t(colorSlot_)].fetch(index) : vec4(0, 0, 0, 1);
+        const vec4 c =
+            colorSlot_ >= 0 ? in.attrib[size_t(colorSlot_)].fetch(index) : vec4(0, 0, 0, 1);
         out.varyings[0] = c.x;
         out.varyings[1] = c.y;
         out.varyings[2] = c.z;
@@ -77,7 +79,7 @@ public:
         }
     }
 
-private:
+  private:
     mat4 clipFromObject_;
     float zNear_ = 0.0f, zFar_ = 0.0f;
     bool showZBuffer_ = false;
@@ -168,8 +170,8 @@ Status renderZFighting(Framebuffer& fb, const Params& params) {
     fillThenLine(drawutil::quadMesh(drawutil::DrawMode::Fill, plane, quad),
                  drawutil::quadMesh(drawutil::DrawMode::Line, plane, quad), Orange);
     modelview(*gl) = modelview(*gl) * translate(vec3(5.5f, 5.1f, 4.5f));
-    fillThenLine(drawutil::cube(drawutil::DrawMode::Fill, 10), drawutil::cube(drawutil::DrawMode::Line, 10),
-                 DemoBlue);
+    fillThenLine(drawutil::cube(drawutil::DrawMode::Fill, 10),
+                 drawutil::cube(drawutil::DrawMode::Line, 10), DemoBlue);
     if (Status s = gl->status(); !s) return s;
     copyColor(*work, fb);
     return Ok{};
@@ -342,7 +344,8 @@ Status renderPainter(Framebuffer& fb, const Params& params) {
         std::vector<PainterTriangle> tris;
     };
     std::vector<Case> cases;
-    if (which == "all" || which == "separate") cases.push_back({"SEPARATE - CORRECT", separateCase()});
+    if (which == "all" || which == "separate")
+        cases.push_back({"SEPARATE - CORRECT", separateCase()});
     if (which == "all" || which == "intersecting")
         cases.push_back({"INTERSECTING - WRONG", intersectingCase()});
     if (which == "all" || which == "cyclic") cases.push_back({"CYCLIC - WRONG", cyclicCase()});
@@ -351,7 +354,8 @@ Status renderPainter(Framebuffer& fb, const Params& params) {
     const int rows = int(cases.size());
     for (int row = 0; row < rows; ++row)
         for (int col = 0; col < 2; ++col)
-            drawPainterPanel(*gl, panelRect(fb, col, row, 2, rows), cases[size_t(row)].tris, col == 0);
+            drawPainterPanel(*gl, panelRect(fb, col, row, 2, rows), cases[size_t(row)].tris,
+                             col == 0);
     if (Status s = gl->status(); !s) return s;
 
     // Labels and panel borders.
@@ -378,20 +382,18 @@ float zBufferDemoGrey(float windowDepth, float zNear, float zFar) {
 }
 
 CatalogEntry zBufferEntry() {
-    CatalogEntry e;
-    e.name = "z-buffer";
-    e.title = "Z-buffer, polygon offset and depth view";
-    e.explanation = "A cube on a grey ground with a grid lying exactly on it: polygon offset "
-                    "keeps the lines and edges visible over the faces, and the depth view shows "
-                    "the demo's non-linear grey (white near, black at the far plane).";
-    e.section = "lecture";
-    e.defaultWidth = CanvasWidth;
-    e.defaultHeight = CanvasHeight;
-    e.params.push_back(boolParam("show-zbuffer", "show the depth view: black clear and "
-                                                 "c = 1 - 2n / (n + f - z (f - n)) per fragment",
+    CatalogEntry e =
+        lectureEntry("z-buffer", "Z-buffer, polygon offset and depth view",
+                     "A cube on a grey ground with a grid lying exactly on it: polygon offset "
+                     "keeps the lines and edges visible over the faces, and the depth view shows "
+                     "the demo's non-linear grey (white near, black at the far plane).");
+    e.params.push_back(boolParam("show-zbuffer",
+                                 "show the depth view: black clear and "
+                                 "c = 1 - 2n / (n + f - z (f - n)) per fragment",
                                  false));
-    e.params.push_back(boolParam("polygon-offset", "glPolygonOffset(1, 1) on the filled faces "
-                                                   "(off: the grid and edges z-fight)",
+    e.params.push_back(boolParam("polygon-offset",
+                                 "glPolygonOffset(1, 1) on the filled faces "
+                                 "(off: the grid and edges z-fight)",
                                  true));
     e.params.push_back(floatParam("znear", "near plane distance, world units", 1.0, 1e-6, 1e6));
     e.params.push_back(floatParam("zfar", "far plane distance, world units", 1000.0, 1e-6, 1e9));
@@ -401,22 +403,21 @@ CatalogEntry zBufferEntry() {
 }
 
 CatalogEntry zFightingEntry() {
-    CatalogEntry e;
-    e.name = "z-fighting-2015";
-    e.title = "Z-fighting";
-    e.explanation = "An orange plane placed exactly on the cube's top face (y = 10.1): the two "
-                    "coplanar faces fight for the pixels, a pattern of rounding errors.";
-    e.section = "lecture";
-    e.defaultWidth = CanvasWidth;
-    e.defaultHeight = CanvasHeight;
-    e.params.push_back(floatParam("plane-y", "height of the orange plane; the cube's top face "
-                                             "is at 10.1",
+    CatalogEntry e =
+        lectureEntry("z-fighting-2015", "Z-fighting",
+                     "An orange plane placed exactly on the cube's top face (y = 10.1): the two "
+                     "coplanar faces fight for the pixels, a pattern of rounding errors.");
+    e.params.push_back(floatParam("plane-y",
+                                  "height of the orange plane; the cube's top face "
+                                  "is at 10.1",
                                   10.1, -100.0, 100.0));
-    e.params.push_back(boolParam("polygon-offset", "polygon offset on both fills (it separates "
-                                                   "them from their outlines, not from each other)",
+    e.params.push_back(boolParam("polygon-offset",
+                                 "polygon offset on both fills (it separates "
+                                 "them from their outlines, not from each other)",
                                  true));
-    e.params.push_back(choiceParam("depth-bits", "depth buffer: 16 or 24 bit fixed point, 32 bit "
-                                                 "float",
+    e.params.push_back(choiceParam("depth-bits",
+                                   "depth buffer: 16 or 24 bit fixed point, 32 bit "
+                                   "float",
                                    "24", {"16", "24", "32"}));
     addCameraParams(e.params, Eye2015, vec3(0, 0, 0), vec3(0, 1, 0));
     e.render = renderZFighting;
@@ -424,18 +425,15 @@ CatalogEntry zFightingEntry() {
 }
 
 CatalogEntry depthRangeEntry() {
-    CatalogEntry e;
-    e.name = "depth-range";
-    e.title = "Depth range and depth precision";
-    e.explanation = "The grid and cube of the 2015 depth-range page with its near/far inputs "
-                    "and the depth buffer's bits: a wide range or few bits cost precision.";
-    e.section = "lecture";
-    e.defaultWidth = CanvasWidth;
-    e.defaultHeight = CanvasHeight;
+    CatalogEntry e =
+        lectureEntry("depth-range", "Depth range and depth precision",
+                     "The grid and cube of the 2015 depth-range page with its near/far inputs "
+                     "and the depth buffer's bits: a wide range or few bits cost precision.");
     e.params.push_back(floatParam("znear", "near plane distance, world units", 0.1, 1e-7, 1e6));
     e.params.push_back(floatParam("zfar", "far plane distance, world units", 1000.0, 1e-6, 1e9));
-    e.params.push_back(choiceParam("depth-bits", "depth buffer: 16 or 24 bit fixed point, 32 bit "
-                                                 "float",
+    e.params.push_back(choiceParam("depth-bits",
+                                   "depth buffer: 16 or 24 bit fixed point, 32 bit "
+                                   "float",
                                    "24", {"16", "24", "32"}));
     e.params.push_back(boolParam("polygon-offset", "polygon offset on the cube's faces", true));
     addCameraParams(e.params, Eye2015, vec3(0, 0, 0), vec3(0, 1, 0));
@@ -444,17 +442,14 @@ CatalogEntry depthRangeEntry() {
 }
 
 CatalogEntry depthRangeLectureEntry() {
-    CatalogEntry e;
-    e.name = "depth-range-lecture";
-    e.title = "Depth range: zNear 0.0001 vs 50";
-    e.explanation = "The lecture's comparison: zNear = 0.0001 / zFar = 1000 leaves too little "
-                    "depth precision (faces and lines break up), zNear = 50 / zFar = 100 is "
-                    "precise but clips the scene.";
-    e.section = "lecture";
-    e.defaultWidth = CanvasWidth;
-    e.defaultHeight = CanvasHeight;
-    e.params.push_back(choiceParam("depth-bits", "depth buffer: 16 or 24 bit fixed point, 32 bit "
-                                                 "float",
+    CatalogEntry e =
+        lectureEntry("depth-range-lecture", "Depth range: zNear 0.0001 vs 50",
+                     "The lecture's comparison: zNear = 0.0001 / zFar = 1000 leaves too little "
+                     "depth precision (faces and lines break up), zNear = 50 / zFar = 100 is "
+                     "precise but clips the scene.");
+    e.params.push_back(choiceParam("depth-bits",
+                                   "depth buffer: 16 or 24 bit fixed point, 32 bit "
+                                   "float",
                                    "24", {"16", "24", "32"}));
     addCameraParams(e.params, vec3(70, 20, 35), vec3(0, 0, 0), vec3(0, 1, 0));
     e.render = renderDepthRangeLecture;
@@ -462,17 +457,13 @@ CatalogEntry depthRangeLectureEntry() {
 }
 
 CatalogEntry painterEntry() {
-    CatalogEntry e;
-    e.name = "painter";
-    e.title = "Painter's algorithm vs Z-buffer";
-    e.explanation = "Triangles sorted far to near and painted over each other (left) against "
-                    "the per-pixel depth test (right): sorting works for separate objects but "
-                    "not for intersecting or cyclically overlapping ones.";
-    e.section = "lecture";
-    e.defaultWidth = CanvasWidth;
-    e.defaultHeight = CanvasHeight;
-    e.params.push_back(choiceParam("case", "which scene(s): all three rows, or one of them",
-                                   "all", {"all", "separate", "intersecting", "cyclic"}));
+    CatalogEntry e =
+        lectureEntry("painter", "Painter's algorithm vs Z-buffer",
+                     "Triangles sorted far to near and painted over each other (left) against "
+                     "the per-pixel depth test (right): sorting works for separate objects but "
+                     "not for intersecting or cyclically overlapping ones.");
+    e.params.push_back(choiceParam("case", "which scene(s): all three rows, or one of them", "all",
+                                   {"all", "separate", "intersecting", "cyclic"}));
     e.render = renderPainter;
     return e;
 }

@@ -136,7 +136,7 @@ vec4 sampleBilinear(const Image& img, float s, float t) {
 /// n = normalize(v_normal), n.y *= -1, colour = texture2D(u_texture, n.xy * 0.45 + 0.5);
 /// otherwise the vertex colour. The texture is the image bound to unit 0.
 class MatcapShader final : public LegacyShader {
-public:
+  public:
     const Image* texture = nullptr;  ///< unit 0; the caller keeps it alive
 
     void bind(const UniformBlock& u, const AttributeSlots& slots) override {
@@ -156,8 +156,10 @@ public:
         p.w = 1.0f;
         out.gl_Position = clipFromObject_ * p;
         out.gl_PointSize = 5.0f;
-        const vec4 c = colorSlot_ >= 0 ? in.attrib[size_t(colorSlot_)].fetch(index) : vec4(0, 0, 0, 1);
-        const vec3 n = normalSlot_ >= 0 ? vec3(in.attrib[size_t(normalSlot_)].fetch(index)) : vec3(0.0f);
+        const vec4 c =
+            colorSlot_ >= 0 ? in.attrib[size_t(colorSlot_)].fetch(index) : vec4(0, 0, 0, 1);
+        const vec3 n =
+            normalSlot_ >= 0 ? vec3(in.attrib[size_t(normalSlot_)].fetch(index)) : vec3(0.0f);
         const vec3 nEye = eyeNormalFromObject_ * n;
         for (int k = 0; k < 3; ++k) {
             out.varyings[k] = c[k];
@@ -179,7 +181,7 @@ public:
         }
     }
 
-private:
+  private:
     mat4 clipFromObject_;
     mat3 eyeNormalFromObject_;
     bool useMaterial_ = false;
@@ -344,8 +346,9 @@ Result<MeshViewerModel> loadMeshViewerModel(const std::string& path) {
         model.source = "built-in torus";
         model.note = "BUNNY NOT FOUND: RUN SCRIPTS/FETCH_ASSETS.SH";
     } else {
-        return Error(FileLoc{path, 0, 0}, "no such mesh file (relative paths are tried in the "
-                                          "working directory and in $SOFTGL_ASSETS_DIR)");
+        return Error(FileLoc{path, 0, 0},
+                     "no such mesh file (relative paths are tried in the "
+                     "working directory and in $SOFTGL_ASSETS_DIR)");
     }
     if (mesh.faceCount() == 0) return Error(FileLoc{model.source, 0, 0}, "the mesh has no faces");
     model.mesh = HalfedgeMesh::fromMesh(mesh, true);
@@ -354,34 +357,36 @@ Result<MeshViewerModel> loadMeshViewerModel(const std::string& path) {
 }
 
 CatalogEntry meshViewerEntry() {
-    CatalogEntry e;
-    e.name = "meshviewer";
-    e.title = "Mesh viewer";
-    e.explanation = "An OBJ/OFF mesh (default: the closed Stanford bunny) shaded by a metal "
-                    "matcap looked up with the view-space normal, with its edges, bounding box "
-                    "and vertex/face/edge counts.";
-    e.section = "lecture";
-    e.defaultWidth = CanvasWidth;
-    e.defaultHeight = CanvasHeight;
+    CatalogEntry e =
+        lectureEntry("meshviewer", "Mesh viewer",
+                     "An OBJ/OFF mesh (default: the closed Stanford bunny) shaded by a metal "
+                     "matcap looked up with the view-space normal, with its edges, bounding box "
+                     "and vertex/face/edge counts.");
     e.goldenSettings = {{"mesh", "builtin:torus"}};  // the bunny is a fetched asset
-    e.params.push_back(textParam("mesh", "OBJ or OFF file (relative: working directory, then "
-                                         "$SOFTGL_ASSETS_DIR); builtin:torus for the built-in mesh",
+    e.params.push_back(textParam("mesh",
+                                 "OBJ or OFF file (relative: working directory, then "
+                                 "$SOFTGL_ASSETS_DIR); builtin:torus for the built-in mesh",
                                  DefaultMeshPath));
-    e.params.push_back(choiceParam("normals", "per-vertex, per-face, or per-face computed by "
-                                              "AUTO_NORMAL",
+    e.params.push_back(choiceParam("normals",
+                                   "per-vertex, per-face, or per-face computed by "
+                                   "AUTO_NORMAL",
                                    "face", {"vertex", "face", "auto"}));
-    e.params.push_back(textParam("matcap", "PNG used as the matcap; empty: a procedural metal", ""));
-    e.params.push_back(boolParam("flat", "'Use Flat Shading': the flat colour instead of the matcap",
+    e.params.push_back(
+        textParam("matcap", "PNG used as the matcap; empty: a procedural metal", ""));
+    e.params.push_back(
+        boolParam("flat", "'Use Flat Shading': the flat colour instead of the matcap", false));
+    e.params.push_back(
+        boolParam("edges", "'Show Edges': boundary edges red, others dark blue", true));
+    e.params.push_back(boolParam("show-normals",
+                                 "'Show Normals': vertex normals brown, face "
+                                 "normals green, 1% of the box diagonal",
                                  false));
-    e.params.push_back(boolParam("edges", "'Show Edges': boundary edges red, others dark blue", true));
-    e.params.push_back(boolParam("show-normals", "'Show Normals': vertex normals brown, face "
-                                                 "normals green, 1% of the box diagonal",
-                                 false));
-    e.params.push_back(floatParam("yaw", "camera turned about the vertical through the box "
-                                         "centre, degrees (the trackball)",
+    e.params.push_back(floatParam("yaw",
+                                  "camera turned about the vertical through the box "
+                                  "centre, degrees (the trackball)",
                                   0.0, -360.0, 360.0));
-    e.params.push_back(floatParam("pitch", "camera raised above the box centre, degrees", 0.0,
-                                  -89.0, 89.0));
+    e.params.push_back(
+        floatParam("pitch", "camera raised above the box centre, degrees", 0.0, -89.0, 89.0));
     e.params.push_back(floatParam("zoom", "camera distance in box diagonals", 2.0, 0.05, 100.0));
     e.render = renderMeshViewer;
     return e;

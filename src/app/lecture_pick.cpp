@@ -133,44 +133,45 @@ Result<PickResult> pickAt(PickDemoKind kind, int width, int height, vec2 at, con
 }
 
 void addPickParams(std::vector<ParamSpec>& specs, bool threeD) {
-    specs.push_back(intParam("selected", "index of the selected object (drawn red); -1: none",
-                             -1, -1, 99));
+    specs.push_back(
+        intParam("selected", "index of the selected object (drawn red); -1: none", -1, -1, 99));
+    specs.push_back(
+        textParam("click",
+                  std::string("a click at window pixel x,y (origin bottom-left) that picks ") +
+                      (threeD ? "the cube nearest the eye among those whose projected centre is "
+                                "within 20 px (overrides selected)"
+                              : "the square whose projected centre is nearest and within 20 px "
+                                "(overrides selected)"),
+                  ""));
     specs.push_back(textParam(
-        "click", std::string("a click at window pixel x,y (origin bottom-left) that picks ") +
-                     (threeD ? "the cube nearest the eye among those whose projected centre is "
-                               "within 20 px (overrides selected)"
-                             : "the square whose projected centre is nearest and within 20 px "
-                               "(overrides selected)"),
+        "drag-to",
+        std::string("drag the selected object to window pixel x,y on ") +
+            (threeD ? "the plane through its centre normal to the view" : "the plane z = 0"),
         ""));
-    specs.push_back(textParam("drag-to",
-                              std::string("drag the selected object to window pixel x,y on ") +
-                                  (threeD ? "the plane through its centre normal to the view"
-                                          : "the plane z = 0"),
-                              ""));
-    specs.push_back(floatParam("scale", std::string("'Scaling for Selected Object': ") +
-                                            (threeD ? "edge length" : "half-size") +
-                                            " of the selected object; 0 keeps it",
+    specs.push_back(floatParam("scale",
+                               std::string("'Scaling for Selected Object': ") +
+                                   (threeD ? "edge length" : "half-size") +
+                                   " of the selected object; 0 keeps it",
                                0.0, 0.0, 100.0));
-    specs.push_back(intParam("added", "times 'Add Object' was pressed (unit objects at the "
-                                      "origin, indices 3, 4, ...)",
+    specs.push_back(intParam("added",
+                             "times 'Add Object' was pressed (unit objects at the "
+                             "origin, indices 3, 4, ...)",
                              0, 0, 20));
 }
 
 }  // namespace
 
 CatalogEntry pick2dEntry() {
-    CatalogEntry e;
-    e.name = "pick2d";
-    e.title = "Pick and move objects in 2D";
-    e.explanation = "Three squares on the xy plane: a click selects the one whose projected "
-                    "centre is nearest within 20 px (red), and a drag moves it on z = 0 along "
-                    "the ray from the eye through the mouse.";
-    e.section = "lecture";
-    e.defaultWidth = CanvasWidth;
-    e.defaultHeight = CanvasHeight;
+    CatalogEntry e =
+        lectureEntry("pick2d", "Pick and move objects in 2D",
+                     "Three squares on the xy plane: a click selects the one whose projected "
+                     "centre is nearest within 20 px (red), and a drag moves it on z = 0 along "
+                     "the ray from the eye through the mouse.");
     addPickParams(e.params, false);
     addCameraParams(e.params, vec3(0, 0, 50), vec3(0, 0, 0), vec3(0, 1, 0));
-    e.render = [](Framebuffer& fb, const Params& p) { return renderPick(PickDemoKind::TwoD, fb, p); };
+    e.render = [](Framebuffer& fb, const Params& p) {
+        return renderPick(PickDemoKind::TwoD, fb, p);
+    };
     e.pick = [](int w, int h, vec2 at, const Params& p) {
         return pickAt(PickDemoKind::TwoD, w, h, at, p);
     };
@@ -178,18 +179,16 @@ CatalogEntry pick2dEntry() {
 }
 
 CatalogEntry pick3dEntry() {
-    CatalogEntry e;
-    e.name = "pick3d";
-    e.title = "Pick and move objects in 3D";
-    e.explanation = "Three cubes: a click takes those whose projected centre is within 20 px "
-                    "and selects the one nearest the eye (red); a drag moves it in the plane "
-                    "through its centre facing the camera.";
-    e.section = "lecture";
-    e.defaultWidth = CanvasWidth;
-    e.defaultHeight = CanvasHeight;
+    CatalogEntry e =
+        lectureEntry("pick3d", "Pick and move objects in 3D",
+                     "Three cubes: a click takes those whose projected centre is within 20 px "
+                     "and selects the one nearest the eye (red); a drag moves it in the plane "
+                     "through its centre facing the camera.");
     addPickParams(e.params, true);
     addCameraParams(e.params, vec3(20, 30, 30), vec3(0, 0, 0), vec3(0, 1, 0));
-    e.render = [](Framebuffer& fb, const Params& p) { return renderPick(PickDemoKind::ThreeD, fb, p); };
+    e.render = [](Framebuffer& fb, const Params& p) {
+        return renderPick(PickDemoKind::ThreeD, fb, p);
+    };
     e.pick = [](int w, int h, vec2 at, const Params& p) {
         return pickAt(PickDemoKind::ThreeD, w, h, at, p);
     };

@@ -149,9 +149,12 @@ enum class Interp { Slerp, Nlerp, NoFlip };
 
 quat interpolate(Interp m, const quat& a, const quat& b, float t) {
     switch (m) {
-        case Interp::Slerp: return slerp(a, b, t);
-        case Interp::Nlerp: return nlerp(a, b, t);
-        case Interp::NoFlip: return mix(a, b, t);
+        case Interp::Slerp:
+            return slerp(a, b, t);
+        case Interp::Nlerp:
+            return nlerp(a, b, t);
+        case Interp::NoFlip:
+            return mix(a, b, t);
     }
     return a;
 }
@@ -298,20 +301,18 @@ Status renderInterpolation(Framebuffer& fb, const Params& params) {
 }  // namespace
 
 CatalogEntry quaternionEntry() {
-    CatalogEntry e;
-    e.name = "quaternion";
-    e.title = "Axis-angle rotation with quaternions";
-    e.explanation = "The point x = (1.5, 0, 2) turned by theta about the z axis, drawn as two "
-                    "reflections: in the plane f through the axis and x, then in g, f turned by "
-                    "theta / 2 (the geometry behind q p q^-1).";
-    e.section = "lecture";
-    e.defaultWidth = CanvasWidth;
-    e.defaultHeight = CanvasHeight;
-    e.params.push_back(floatParam("angle", "'Angle in degree': the rotation theta", 60.0, -360.0, 360.0));
+    CatalogEntry e =
+        lectureEntry("quaternion", "Axis-angle rotation with quaternions",
+                     "The point x = (1.5, 0, 2) turned by theta about the z axis, drawn as two "
+                     "reflections: in the plane f through the axis and x, then in g, f turned by "
+                     "theta / 2 (the geometry behind q p q^-1).");
+    e.params.push_back(
+        floatParam("angle", "'Angle in degree': the rotation theta", 60.0, -360.0, 360.0));
     // The page's checkboxes start unchecked; the planes are the point of the picture.
     e.params.push_back(boolParam("show-plane-f", "'Show reflection plane by f'", true));
-    e.params.push_back(boolParam("show-plane-g", "'Show reflection plane by g' (turned by "
-                                                 "theta / 2)",
+    e.params.push_back(boolParam("show-plane-g",
+                                 "'Show reflection plane by g' (turned by "
+                                 "theta / 2)",
                                  true));
     addCameraParams(e.params, vec3(-1.5f, -4.5f, 4.5f), vec3(0.5f, 0.5f, 1.2f), vec3(0, 0, 1));
     e.render = renderSchematic;
@@ -319,15 +320,11 @@ CatalogEntry quaternionEntry() {
 }
 
 CatalogEntry quaternionInterpolationEntry() {
-    CatalogEntry e;
-    e.name = "quaternion-interpolation";
-    e.title = "slerp vs nlerp and the sign flip";
-    e.explanation = "Rotations at equal steps of t from the identity to a quaternion stored "
-                    "with negative dot product: slerp turns at constant speed, nlerp bunches "
-                    "at the ends, and without the sign flip slerp goes the long way round.";
-    e.section = "lecture";
-    e.defaultWidth = CanvasWidth;
-    e.defaultHeight = CanvasHeight;
+    CatalogEntry e =
+        lectureEntry("quaternion-interpolation", "slerp vs nlerp and the sign flip",
+                     "Rotations at equal steps of t from the identity to a quaternion stored "
+                     "with negative dot product: slerp turns at constant speed, nlerp bunches "
+                     "at the ends, and without the sign flip slerp goes the long way round.");
     e.animated = true;
     e.stillTime = 1.0;
     e.animationSeconds = 4.0;
