@@ -2,7 +2,9 @@
 // Stage 3, clipping in homogeneous clip space (GL 4.6 §13.7). Near and far are clipped
 // exactly; x and y only against the guard band (limits.h), so no triangle is cut inside the
 // framebuffer; and w against MinClipW, so the divide never meets w <= 0. Arithmetic is in
-// double, so finite inputs up to 1e150 clip without overflow and no NaN leaves the clipper.
+// double. The guard band is clipped first, in 2D homogeneous (x, y, w) space, with each new
+// vertex the cross product of two lines, so that triangles with coordinates up to the float
+// limit (3.4e38) clip to the right image; no NaN leaves the clipper.
 #pragma once
 
 #include <cstdint>

@@ -345,7 +345,7 @@ TEST(Clipping, LargeCoordinatesMatchRayCasting) {
 // an absolute error ~1e30 * 2^-53 = 1e14 clip units, far larger than the guard band (~2e3), so
 // an edge crossing the screen between two such vertices lands in the wrong place (the first
 // triangle, which covers the screen, covers half of it). Enable when the clipper is robust.
-TEST(Clipping, DISABLED_HugeCoordinatesMatchRayCasting) {
+TEST(Clipping, HugeCoordinatesMatchRayCasting) {
     for (float big : {1e30f, 1e38f, 3.4e38f}) {
         int judged = 0;
         std::string first;

@@ -295,3 +295,50 @@ TEST(Watertight, GridClippedByTheNearPlaneStaysWatertight) {
 
 }  // namespace
 }  // namespace sgl
+
+namespace sgl {
+namespace {
+
+TEST(Watertight, FanPastTheGuardBandHitsEveryPixelOnce) {
+    // A fan around a point on screen whose rim lies far outside the guard band (1e4 to 1e38
+    // in NDC), so every spoke is cut by the guard band, in (x, y, w) space. The fan covers
+    // the whole screen and must hit every pixel exactly once.
+    for (float radius : {1e4f, 1e7f, 1e30f, 1.5e38f}) {  // times w <= 2: still finite
+        Framebuffer fb = std::move(Framebuffer::create(160, 120, DepthFormat::None).value());
+        Renderer renderer;
+        std::mt19937 rng(uint32_t(std::log10(radius)));
+        auto uni = [&](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+        std::vector<vec4> pos = {vec4(0.0123f, -0.0456f, 0.1f, 1.0f)};
+        const int spokes = 37;
+        for (int i = 0; i < spokes; ++i) {
+            const double a = (i + uni(-0.3, 0.3)) * 2.0 * PiD / spokes;
+            const float w = float(uni(0.5, 2.0));
+            pos.push_back(vec4(float(radius * std::cos(a)) * w, float(radius * std::sin(a)) * w,
+                               float(uni(-0.5, 0.5)) * w, w));
+        }
+        std::vector<uint32_t> idx;
+        for (int i = 0; i < spokes; ++i)
+            for (uint32_t v : {0u, uint32_t(1 + i), uint32_t(1 + (i + 1) % spokes)}) idx.push_back(v);
+        fb.clearColor(vec4(0, 0, 0, 0));
+        Counting counting(fb);
+        DrawCall dc;
+        dc.count = uint32_t(idx.size());
+        dc.indexType = IndexType::UInt32;
+        dc.indices = idx.data();
+        Result<DrawStats> r =
+            renderer.draw(fb, counting.state, counting.program, harness::makeAttribs(pos), dc);
+        ASSERT_TRUE(r.ok());
+        int doubles = 0, gaps = 0;
+        for (int y = 0; y < fb.height(); ++y)
+            for (int x = 0; x < fb.width(); ++x) {
+                const int c = fb.color(x, y)[0];
+                doubles += c > 1 ? 1 : 0;
+                gaps += c == 0 ? 1 : 0;
+            }
+        EXPECT_EQ(doubles, 0) << "radius " << radius;
+        EXPECT_EQ(gaps, 0) << "radius " << radius;
+    }
+}
+
+}  // namespace
+}  // namespace sgl
