@@ -340,11 +340,10 @@ TEST(Clipping, LargeCoordinatesMatchRayCasting) {
     }
 }
 
-// Fails: see the report of the oracle tests. The clipper interpolates new vertices between
-// the two ends of an edge, A + t (B - A), in double; when both ends are ~1e30 the result has
-// an absolute error ~1e30 * 2^-53 = 1e14 clip units, far larger than the guard band (~2e3), so
-// an edge crossing the screen between two such vertices lands in the wrong place (the first
-// triangle, which covers the screen, covers half of it). Enable when the clipper is robust.
+// Coordinates of 1e30 to 3.4e38: an edge between two such vertices crosses the screen, and a
+// new vertex interpolated as A + t (B - A) would be off by ~1e14 clip units, far more than
+// the guard band (the first triangle, which covers the screen, would cover half of it). The
+// clipper intersects lines of (x, y, w) space instead; this checks it against ray casting.
 TEST(Clipping, HugeCoordinatesMatchRayCasting) {
     for (float big : {1e30f, 1e38f, 3.4e38f}) {
         int judged = 0;
