@@ -39,8 +39,12 @@ GLenum GLAPIENTRY glGetError(void) {
     Context* ctx = currentContext();
     return ctx ? ctx->getError() : GLenum(GL_NO_ERROR);
 }
-void GLAPIENTRY glFlush(void) { withContext([](Context& c) { c.flush(); }); }
-void GLAPIENTRY glFinish(void) { withContext([](Context& c) { c.finish(); }); }
+void GLAPIENTRY glFlush(void) {
+    withContext([](Context& c) { c.flush(); });
+}
+void GLAPIENTRY glFinish(void) {
+    withContext([](Context& c) { c.finish(); });
+}
 void GLAPIENTRY glGetIntegerv(GLenum pname, GLint* params) {
     withContext([&](Context& c) { c.getIntegerv(pname, params); });
 }
@@ -54,7 +58,9 @@ const GLubyte* GLAPIENTRY glGetString(GLenum name) {
 
 // ---- Clearing, window transform ----------------------------------------------------------
 
-void GLAPIENTRY glClear(GLbitfield mask) { withContext([&](Context& c) { c.clear(mask); }); }
+void GLAPIENTRY glClear(GLbitfield mask) {
+    withContext([&](Context& c) { c.clear(mask); });
+}
 void GLAPIENTRY glClearColor(GLclampf red, GLclampf green, GLclampf blue, GLclampf alpha) {
     withContext([&](Context& c) { c.clearColor(red, green, blue, alpha); });
 }
@@ -73,13 +79,19 @@ void GLAPIENTRY glScissor(GLint x, GLint y, GLsizei width, GLsizei height) {
 
 // ---- Capabilities and fixed-function state -----------------------------------------------
 
-void GLAPIENTRY glEnable(GLenum cap) { withContext([&](Context& c) { c.enable(cap, true); }); }
-void GLAPIENTRY glDisable(GLenum cap) { withContext([&](Context& c) { c.enable(cap, false); }); }
+void GLAPIENTRY glEnable(GLenum cap) {
+    withContext([&](Context& c) { c.enable(cap, true); });
+}
+void GLAPIENTRY glDisable(GLenum cap) {
+    withContext([&](Context& c) { c.enable(cap, false); });
+}
 GLboolean GLAPIENTRY glIsEnabled(GLenum cap) {
     Context* ctx = currentContext();
     return ctx && ctx->isEnabled(cap) ? GL_TRUE : GL_FALSE;
 }
-void GLAPIENTRY glDepthFunc(GLenum func) { withContext([&](Context& c) { c.depthFunc(func); }); }
+void GLAPIENTRY glDepthFunc(GLenum func) {
+    withContext([&](Context& c) { c.depthFunc(func); });
+}
 void GLAPIENTRY glDepthMask(GLboolean flag) {
     withContext([&](Context& c) { c.depthMask(flag != GL_FALSE); });
 }
@@ -94,11 +106,21 @@ void GLAPIENTRY glBlendFunc(GLenum sfactor, GLenum dfactor) {
 void GLAPIENTRY glBlendEquation(GLenum mode) {
     withContext([&](Context& c) { c.blendEquation(mode); });
 }
-void GLAPIENTRY glCullFace(GLenum mode) { withContext([&](Context& c) { c.cullFace(mode); }); }
-void GLAPIENTRY glFrontFace(GLenum mode) { withContext([&](Context& c) { c.frontFace(mode); }); }
-void GLAPIENTRY glShadeModel(GLenum mode) { withContext([&](Context& c) { c.shadeModel(mode); }); }
-void GLAPIENTRY glLineWidth(GLfloat width) { withContext([&](Context& c) { c.lineWidth(width); }); }
-void GLAPIENTRY glPointSize(GLfloat size) { withContext([&](Context& c) { c.pointSize(size); }); }
+void GLAPIENTRY glCullFace(GLenum mode) {
+    withContext([&](Context& c) { c.cullFace(mode); });
+}
+void GLAPIENTRY glFrontFace(GLenum mode) {
+    withContext([&](Context& c) { c.frontFace(mode); });
+}
+void GLAPIENTRY glShadeModel(GLenum mode) {
+    withContext([&](Context& c) { c.shadeModel(mode); });
+}
+void GLAPIENTRY glLineWidth(GLfloat width) {
+    withContext([&](Context& c) { c.lineWidth(width); });
+}
+void GLAPIENTRY glPointSize(GLfloat size) {
+    withContext([&](Context& c) { c.pointSize(size); });
+}
 void GLAPIENTRY glPolygonMode(GLenum face, GLenum mode) {
     withContext([&](Context& c) { c.polygonMode(face, mode); });
 }
@@ -108,8 +130,12 @@ void GLAPIENTRY glPolygonOffset(GLfloat factor, GLfloat units) {
 
 // ---- Matrices ----------------------------------------------------------------------------
 
-void GLAPIENTRY glMatrixMode(GLenum mode) { withContext([&](Context& c) { c.matrixMode(mode); }); }
-void GLAPIENTRY glLoadIdentity(void) { withContext([](Context& c) { c.loadIdentity(); }); }
+void GLAPIENTRY glMatrixMode(GLenum mode) {
+    withContext([&](Context& c) { c.matrixMode(mode); });
+}
+void GLAPIENTRY glLoadIdentity(void) {
+    withContext([](Context& c) { c.loadIdentity(); });
+}
 void GLAPIENTRY glLoadMatrixf(const GLfloat* m) {
     withContext([&](Context& c) { c.loadMatrix(toMat4(m)); });
 }
@@ -122,8 +148,12 @@ void GLAPIENTRY glMultMatrixf(const GLfloat* m) {
 void GLAPIENTRY glMultMatrixd(const GLdouble* m) {
     withContext([&](Context& c) { c.multMatrix(toMat4(m)); });
 }
-void GLAPIENTRY glPushMatrix(void) { withContext([](Context& c) { c.pushMatrix(); }); }
-void GLAPIENTRY glPopMatrix(void) { withContext([](Context& c) { c.popMatrix(); }); }
+void GLAPIENTRY glPushMatrix(void) {
+    withContext([](Context& c) { c.pushMatrix(); });
+}
+void GLAPIENTRY glPopMatrix(void) {
+    withContext([](Context& c) { c.popMatrix(); });
+}
 void GLAPIENTRY glTranslatef(GLfloat x, GLfloat y, GLfloat z) {
     withContext([&](Context& c) { c.translate(x, y, z); });
 }
@@ -153,8 +183,12 @@ void GLAPIENTRY glOrtho(GLdouble left, GLdouble right, GLdouble bottom, GLdouble
 
 // ---- Immediate mode ----------------------------------------------------------------------
 
-void GLAPIENTRY glBegin(GLenum mode) { withContext([&](Context& c) { c.begin(mode); }); }
-void GLAPIENTRY glEnd(void) { withContext([](Context& c) { c.end(); }); }
+void GLAPIENTRY glBegin(GLenum mode) {
+    withContext([&](Context& c) { c.begin(mode); });
+}
+void GLAPIENTRY glEnd(void) {
+    withContext([](Context& c) { c.end(); });
+}
 
 void GLAPIENTRY glVertex2f(GLfloat x, GLfloat y) {
     withContext([&](Context& c) { c.vertex(x, y, 0.0f, 1.0f); });

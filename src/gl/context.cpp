@@ -29,7 +29,7 @@ thread_local Context* tlsCurrent = nullptr;
 /// position, the primary colour as varyings 0..3 (smooth or flat). TODO(#4): lighting, fog and
 /// texturing join here as more varyings and fragment terms.
 class FixedFunctionProgram final : public Program {
-public:
+  public:
     mat4 clipFromObject;
     bool flat = false;
 
@@ -51,56 +51,91 @@ public:
 
 std::optional<CompareFunc> toCompareFunc(GLenum f) {
     switch (f) {
-        case GL_NEVER: return CompareFunc::Never;
-        case GL_LESS: return CompareFunc::Less;
-        case GL_EQUAL: return CompareFunc::Equal;
-        case GL_LEQUAL: return CompareFunc::LessEqual;
-        case GL_GREATER: return CompareFunc::Greater;
-        case GL_NOTEQUAL: return CompareFunc::NotEqual;
-        case GL_GEQUAL: return CompareFunc::GreaterEqual;
-        case GL_ALWAYS: return CompareFunc::Always;
-        default: return std::nullopt;
+        case GL_NEVER:
+            return CompareFunc::Never;
+        case GL_LESS:
+            return CompareFunc::Less;
+        case GL_EQUAL:
+            return CompareFunc::Equal;
+        case GL_LEQUAL:
+            return CompareFunc::LessEqual;
+        case GL_GREATER:
+            return CompareFunc::Greater;
+        case GL_NOTEQUAL:
+            return CompareFunc::NotEqual;
+        case GL_GEQUAL:
+            return CompareFunc::GreaterEqual;
+        case GL_ALWAYS:
+            return CompareFunc::Always;
+        default:
+            return std::nullopt;
     }
 }
 
 std::optional<BlendFactor> toBlendFactor(GLenum f) {
     switch (f) {
-        case GL_ZERO: return BlendFactor::Zero;
-        case GL_ONE: return BlendFactor::One;
-        case GL_SRC_COLOR: return BlendFactor::SrcColor;
-        case GL_ONE_MINUS_SRC_COLOR: return BlendFactor::OneMinusSrcColor;
-        case GL_DST_COLOR: return BlendFactor::DstColor;
-        case GL_ONE_MINUS_DST_COLOR: return BlendFactor::OneMinusDstColor;
-        case GL_SRC_ALPHA: return BlendFactor::SrcAlpha;
-        case GL_ONE_MINUS_SRC_ALPHA: return BlendFactor::OneMinusSrcAlpha;
-        case GL_DST_ALPHA: return BlendFactor::DstAlpha;
-        case GL_ONE_MINUS_DST_ALPHA: return BlendFactor::OneMinusDstAlpha;
-        case GL_CONSTANT_COLOR: return BlendFactor::ConstantColor;
-        case GL_ONE_MINUS_CONSTANT_COLOR: return BlendFactor::OneMinusConstantColor;
-        case GL_CONSTANT_ALPHA: return BlendFactor::ConstantAlpha;
-        case GL_ONE_MINUS_CONSTANT_ALPHA: return BlendFactor::OneMinusConstantAlpha;
-        case GL_SRC_ALPHA_SATURATE: return BlendFactor::SrcAlphaSaturate;
-        default: return std::nullopt;
+        case GL_ZERO:
+            return BlendFactor::Zero;
+        case GL_ONE:
+            return BlendFactor::One;
+        case GL_SRC_COLOR:
+            return BlendFactor::SrcColor;
+        case GL_ONE_MINUS_SRC_COLOR:
+            return BlendFactor::OneMinusSrcColor;
+        case GL_DST_COLOR:
+            return BlendFactor::DstColor;
+        case GL_ONE_MINUS_DST_COLOR:
+            return BlendFactor::OneMinusDstColor;
+        case GL_SRC_ALPHA:
+            return BlendFactor::SrcAlpha;
+        case GL_ONE_MINUS_SRC_ALPHA:
+            return BlendFactor::OneMinusSrcAlpha;
+        case GL_DST_ALPHA:
+            return BlendFactor::DstAlpha;
+        case GL_ONE_MINUS_DST_ALPHA:
+            return BlendFactor::OneMinusDstAlpha;
+        case GL_CONSTANT_COLOR:
+            return BlendFactor::ConstantColor;
+        case GL_ONE_MINUS_CONSTANT_COLOR:
+            return BlendFactor::OneMinusConstantColor;
+        case GL_CONSTANT_ALPHA:
+            return BlendFactor::ConstantAlpha;
+        case GL_ONE_MINUS_CONSTANT_ALPHA:
+            return BlendFactor::OneMinusConstantAlpha;
+        case GL_SRC_ALPHA_SATURATE:
+            return BlendFactor::SrcAlphaSaturate;
+        default:
+            return std::nullopt;
     }
 }
 
 std::optional<BlendEquation> toBlendEquation(GLenum e) {
     switch (e) {
-        case GL_FUNC_ADD: return BlendEquation::Add;
-        case GL_FUNC_SUBTRACT: return BlendEquation::Subtract;
-        case GL_FUNC_REVERSE_SUBTRACT: return BlendEquation::ReverseSubtract;
-        case GL_MIN: return BlendEquation::Min;
-        case GL_MAX: return BlendEquation::Max;
-        default: return std::nullopt;
+        case GL_FUNC_ADD:
+            return BlendEquation::Add;
+        case GL_FUNC_SUBTRACT:
+            return BlendEquation::Subtract;
+        case GL_FUNC_REVERSE_SUBTRACT:
+            return BlendEquation::ReverseSubtract;
+        case GL_MIN:
+            return BlendEquation::Min;
+        case GL_MAX:
+            return BlendEquation::Max;
+        default:
+            return std::nullopt;
     }
 }
 
 std::optional<PolygonMode> toPolygonMode(GLenum m) {
     switch (m) {
-        case GL_FILL: return PolygonMode::Fill;
-        case GL_LINE: return PolygonMode::Line;
-        case GL_POINT: return PolygonMode::Point;
-        default: return std::nullopt;
+        case GL_FILL:
+            return PolygonMode::Fill;
+        case GL_LINE:
+            return PolygonMode::Line;
+        case GL_POINT:
+            return PolygonMode::Point;
+        default:
+            return std::nullopt;
     }
 }
 
@@ -160,8 +195,8 @@ void Context::clear(GLbitfield mask) {
 void Context::clearColor(float r, float g, float b, float a) {
     if (!outside()) return;
     // GL 1.5 clamps clear values to [0, 1].
-    clearColor_ = {std::clamp(r, 0.0f, 1.0f), std::clamp(g, 0.0f, 1.0f),
-                   std::clamp(b, 0.0f, 1.0f), std::clamp(a, 0.0f, 1.0f)};
+    clearColor_ = {std::clamp(r, 0.0f, 1.0f), std::clamp(g, 0.0f, 1.0f), std::clamp(b, 0.0f, 1.0f),
+                   std::clamp(a, 0.0f, 1.0f)};
 }
 
 void Context::clearDepth(double depth) {
@@ -194,28 +229,52 @@ void Context::scissor(GLint x, GLint y, GLsizei width, GLsizei height) {
 void Context::enable(GLenum cap, bool on) {
     if (!outside()) return;
     switch (cap) {
-        case GL_DEPTH_TEST: state_.depthTest = on; break;
-        case GL_CULL_FACE: cullEnabled_ = on; break;
-        case GL_BLEND: state_.blend.enabled = on; break;
-        case GL_SCISSOR_TEST: state_.scissorTest = on; break;
-        case GL_POLYGON_OFFSET_FILL: state_.polygonOffset.fill = on; break;
-        case GL_POLYGON_OFFSET_LINE: state_.polygonOffset.line = on; break;
-        case GL_POLYGON_OFFSET_POINT: state_.polygonOffset.point = on; break;
-        default: setError(GL_INVALID_ENUM);  // TODO(#4): lighting, texture, fog, normalize
+        case GL_DEPTH_TEST:
+            state_.depthTest = on;
+            break;
+        case GL_CULL_FACE:
+            cullEnabled_ = on;
+            break;
+        case GL_BLEND:
+            state_.blend.enabled = on;
+            break;
+        case GL_SCISSOR_TEST:
+            state_.scissorTest = on;
+            break;
+        case GL_POLYGON_OFFSET_FILL:
+            state_.polygonOffset.fill = on;
+            break;
+        case GL_POLYGON_OFFSET_LINE:
+            state_.polygonOffset.line = on;
+            break;
+        case GL_POLYGON_OFFSET_POINT:
+            state_.polygonOffset.point = on;
+            break;
+        default:
+            setError(GL_INVALID_ENUM);  // TODO(#4): lighting, texture, fog, normalize
     }
 }
 
 bool Context::isEnabled(GLenum cap) {
     if (!outside()) return false;
     switch (cap) {
-        case GL_DEPTH_TEST: return state_.depthTest;
-        case GL_CULL_FACE: return cullEnabled_;
-        case GL_BLEND: return state_.blend.enabled;
-        case GL_SCISSOR_TEST: return state_.scissorTest;
-        case GL_POLYGON_OFFSET_FILL: return state_.polygonOffset.fill;
-        case GL_POLYGON_OFFSET_LINE: return state_.polygonOffset.line;
-        case GL_POLYGON_OFFSET_POINT: return state_.polygonOffset.point;
-        default: setError(GL_INVALID_ENUM); return false;
+        case GL_DEPTH_TEST:
+            return state_.depthTest;
+        case GL_CULL_FACE:
+            return cullEnabled_;
+        case GL_BLEND:
+            return state_.blend.enabled;
+        case GL_SCISSOR_TEST:
+            return state_.scissorTest;
+        case GL_POLYGON_OFFSET_FILL:
+            return state_.polygonOffset.fill;
+        case GL_POLYGON_OFFSET_LINE:
+            return state_.polygonOffset.line;
+        case GL_POLYGON_OFFSET_POINT:
+            return state_.polygonOffset.point;
+        default:
+            setError(GL_INVALID_ENUM);
+            return false;
     }
 }
 
@@ -313,17 +372,23 @@ void Context::polygonOffset(float factor, float units) {
 
 MatrixStack& Context::currentStack() {
     switch (matrixMode_) {
-        case GL_PROJECTION: return projection_;
-        case GL_TEXTURE: return texture_;
-        default: return modelview_;
+        case GL_PROJECTION:
+            return projection_;
+        case GL_TEXTURE:
+            return texture_;
+        default:
+            return modelview_;
     }
 }
 
 const MatrixStack& Context::stack(GLenum mode) const {
     switch (mode) {
-        case GL_PROJECTION: return projection_;
-        case GL_TEXTURE: return texture_;
-        default: return modelview_;
+        case GL_PROJECTION:
+            return projection_;
+        case GL_TEXTURE:
+            return texture_;
+        default:
+            return modelview_;
     }
 }
 
@@ -407,10 +472,10 @@ void Context::color(float r, float g, float b, float a) { color_ = {r, g, b, a};
 
 PipelineState Context::pipelineState() const {
     PipelineState s = state_;
-    s.cull = !cullEnabled_             ? CullMode::None
-             : cullFace_ == GL_FRONT   ? CullMode::Front
-             : cullFace_ == GL_BACK    ? CullMode::Back
-                                       : CullMode::FrontAndBack;
+    s.cull = !cullEnabled_           ? CullMode::None
+             : cullFace_ == GL_FRONT ? CullMode::Front
+             : cullFace_ == GL_BACK  ? CullMode::Back
+                                     : CullMode::FrontAndBack;
     s.frontFace = frontFace_ == GL_CW ? FrontFace::CW : FrontFace::CCW;
     s.provokingVertex = ProvokingVertex::Last;  // flat colours are resolved in drawImmediate
     return s;
@@ -456,8 +521,10 @@ void Context::drawImmediate(GLenum mode) {
         case GL_TRIANGLE_STRIP:
             // Odd triangles swap their first two vertices to keep the strip's orientation.
             for (size_t i = 0; i + 2 < n; ++i) {
-                if (i % 2 == 0) emit({i, i + 1, i + 2}, i + 2);
-                else emit({i + 1, i, i + 2}, i + 2);
+                if (i % 2 == 0)
+                    emit({i, i + 1, i + 2}, i + 2);
+                else
+                    emit({i + 1, i, i + 2}, i + 2);
             }
             break;
         case GL_TRIANGLE_FAN:
@@ -479,7 +546,8 @@ void Context::drawImmediate(GLenum mode) {
         case GL_POLYGON:
             for (size_t i = 1; i + 1 < n; ++i) emit({0, i, i + 1}, 0);
             break;
-        default: return;
+        default:
+            return;
     }
     if (out.empty()) return;
     // Step 2: draw them with the fixed-function program.
@@ -513,8 +581,12 @@ void Context::getFloatv(GLenum pname, GLfloat* out) {
             out[0] = float(s.viewport.x), out[1] = float(s.viewport.y);
             out[2] = float(s.viewport.width), out[3] = float(s.viewport.height);
             return;
-        case GL_DEPTH_RANGE: out[0] = s.viewport.depthNear, out[1] = s.viewport.depthFar; return;
-        case GL_MATRIX_MODE: out[0] = float(matrixMode_); return;
+        case GL_DEPTH_RANGE:
+            out[0] = s.viewport.depthNear, out[1] = s.viewport.depthFar;
+            return;
+        case GL_MATRIX_MODE:
+            out[0] = float(matrixMode_);
+            return;
         case GL_MODELVIEW_MATRIX:
         case GL_PROJECTION_MATRIX:
         case GL_TEXTURE_MATRIX: {
@@ -525,23 +597,44 @@ void Context::getFloatv(GLenum pname, GLfloat* out) {
             std::copy(m, m + 16, out);
             return;
         }
-        case GL_MODELVIEW_STACK_DEPTH: out[0] = float(modelview_.depth()); return;
-        case GL_PROJECTION_STACK_DEPTH: out[0] = float(projection_.depth()); return;
-        case GL_TEXTURE_STACK_DEPTH: out[0] = float(texture_.depth()); return;
-        case GL_MAX_MODELVIEW_STACK_DEPTH: out[0] = float(MaxModelviewStackDepth); return;
-        case GL_MAX_PROJECTION_STACK_DEPTH: out[0] = float(MaxProjectionStackDepth); return;
-        case GL_DEPTH_BITS: out[0] = fb_ ? float(depthBits(fb_->depthFormat())) : 0.0f; return;
+        case GL_MODELVIEW_STACK_DEPTH:
+            out[0] = float(modelview_.depth());
+            return;
+        case GL_PROJECTION_STACK_DEPTH:
+            out[0] = float(projection_.depth());
+            return;
+        case GL_TEXTURE_STACK_DEPTH:
+            out[0] = float(texture_.depth());
+            return;
+        case GL_MAX_MODELVIEW_STACK_DEPTH:
+            out[0] = float(MaxModelviewStackDepth);
+            return;
+        case GL_MAX_PROJECTION_STACK_DEPTH:
+            out[0] = float(MaxProjectionStackDepth);
+            return;
+        case GL_DEPTH_BITS:
+            out[0] = fb_ ? float(depthBits(fb_->depthFormat())) : 0.0f;
+            return;
         case GL_COLOR_CLEAR_VALUE:
             for (int k = 0; k < 4; ++k) out[k] = clearColor_[k];
             return;
         case GL_CURRENT_COLOR:
             for (int k = 0; k < 4; ++k) out[k] = color_[k];
             return;
-        case GL_LINE_WIDTH: out[0] = s.lineWidth; return;
-        case GL_POINT_SIZE: out[0] = s.pointSize; return;
-        case GL_DEPTH_FUNC: out[0] = float(depthFunc_); return;
-        case GL_SHADE_MODEL: out[0] = float(shadeModel_); return;
-        default: setError(GL_INVALID_ENUM);
+        case GL_LINE_WIDTH:
+            out[0] = s.lineWidth;
+            return;
+        case GL_POINT_SIZE:
+            out[0] = s.pointSize;
+            return;
+        case GL_DEPTH_FUNC:
+            out[0] = float(depthFunc_);
+            return;
+        case GL_SHADE_MODEL:
+            out[0] = float(shadeModel_);
+            return;
+        default:
+            setError(GL_INVALID_ENUM);
     }
 }
 
@@ -553,17 +646,39 @@ void Context::getIntegerv(GLenum pname, GLint* out) {
             out[0] = state_.viewport.x, out[1] = state_.viewport.y;
             out[2] = state_.viewport.width, out[3] = state_.viewport.height;
             return;
-        case GL_MATRIX_MODE: out[0] = GLint(matrixMode_); return;
-        case GL_DEPTH_FUNC: out[0] = GLint(depthFunc_); return;
-        case GL_SHADE_MODEL: out[0] = GLint(shadeModel_); return;
-        case GL_CULL_FACE_MODE: out[0] = GLint(cullFace_); return;
-        case GL_FRONT_FACE: out[0] = GLint(frontFace_); return;
-        case GL_DEPTH_BITS: out[0] = fb_ ? depthBits(fb_->depthFormat()) : 0; return;
-        case GL_MODELVIEW_STACK_DEPTH: out[0] = modelview_.depth(); return;
-        case GL_PROJECTION_STACK_DEPTH: out[0] = projection_.depth(); return;
-        case GL_TEXTURE_STACK_DEPTH: out[0] = texture_.depth(); return;
-        case GL_MAX_MODELVIEW_STACK_DEPTH: out[0] = MaxModelviewStackDepth; return;
-        case GL_MAX_PROJECTION_STACK_DEPTH: out[0] = MaxProjectionStackDepth; return;
+        case GL_MATRIX_MODE:
+            out[0] = GLint(matrixMode_);
+            return;
+        case GL_DEPTH_FUNC:
+            out[0] = GLint(depthFunc_);
+            return;
+        case GL_SHADE_MODEL:
+            out[0] = GLint(shadeModel_);
+            return;
+        case GL_CULL_FACE_MODE:
+            out[0] = GLint(cullFace_);
+            return;
+        case GL_FRONT_FACE:
+            out[0] = GLint(frontFace_);
+            return;
+        case GL_DEPTH_BITS:
+            out[0] = fb_ ? depthBits(fb_->depthFormat()) : 0;
+            return;
+        case GL_MODELVIEW_STACK_DEPTH:
+            out[0] = modelview_.depth();
+            return;
+        case GL_PROJECTION_STACK_DEPTH:
+            out[0] = projection_.depth();
+            return;
+        case GL_TEXTURE_STACK_DEPTH:
+            out[0] = texture_.depth();
+            return;
+        case GL_MAX_MODELVIEW_STACK_DEPTH:
+            out[0] = MaxModelviewStackDepth;
+            return;
+        case GL_MAX_PROJECTION_STACK_DEPTH:
+            out[0] = MaxProjectionStackDepth;
+            return;
         case GL_MODELVIEW_MATRIX:
         case GL_PROJECTION_MATRIX:
         case GL_TEXTURE_MATRIX: {
@@ -573,7 +688,8 @@ void Context::getIntegerv(GLenum pname, GLint* out) {
             for (int k = 0; k < 16; ++k) out[k] = GLint(std::lround(m[k]));
             return;
         }
-        default: setError(GL_INVALID_ENUM);
+        default:
+            setError(GL_INVALID_ENUM);
     }
 }
 
@@ -581,11 +697,21 @@ const GLubyte* Context::getString(GLenum name) {
     if (!outside()) return nullptr;
     const char* s = nullptr;
     switch (name) {
-        case GL_VENDOR: s = "softgl"; break;
-        case GL_RENDERER: s = "softgl software rasterizer"; break;
-        case GL_VERSION: s = "1.5 softgl"; break;
-        case GL_EXTENSIONS: s = ""; break;
-        default: setError(GL_INVALID_ENUM); return nullptr;
+        case GL_VENDOR:
+            s = "softgl";
+            break;
+        case GL_RENDERER:
+            s = "softgl software rasterizer";
+            break;
+        case GL_VERSION:
+            s = "1.5 softgl";
+            break;
+        case GL_EXTENSIONS:
+            s = "";
+            break;
+        default:
+            setError(GL_INVALID_ENUM);
+            return nullptr;
     }
     return reinterpret_cast<const GLubyte*>(s);
 }

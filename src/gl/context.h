@@ -22,7 +22,7 @@ namespace sgl::gl {
 
 /// One matrix stack (glMatrixMode's MODELVIEW / PROJECTION / TEXTURE). The top is back().
 class MatrixStack {
-public:
+  public:
     explicit MatrixStack(int maxDepth) : maxDepth_(maxDepth), stack_(1) {}
     mat4& top() { return stack_.back(); }
     const mat4& top() const { return stack_.back(); }
@@ -31,7 +31,7 @@ public:
     bool push();  ///< false (and no change) when the stack is full
     bool pop();   ///< false (and no change) when only one matrix is left
 
-private:
+  private:
     int maxDepth_;
     std::vector<mat4> stack_;
 };
@@ -51,7 +51,7 @@ struct ImmediateVertex {
 };
 
 class Context {
-public:
+  public:
     Context();
 
     /// Binds the render target; the first binding sets viewport and scissor to its size, as a
@@ -126,7 +126,7 @@ public:
     /// The fixed-function state of raster/ that the current GL state gives.
     PipelineState pipelineState() const;
 
-private:
+  private:
     /// True outside glBegin/glEnd; inside records INVALID_OPERATION and returns false.
     bool outside();
     MatrixStack& currentStack();

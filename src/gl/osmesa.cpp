@@ -50,8 +50,8 @@ void GLAPIENTRY OSMesaDestroyContext(OSMesaContext ctx) {
     delete ctx;
 }
 
-GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GLenum type,
-                                       GLsizei width, GLsizei height) {
+GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GLenum type, GLsizei width,
+                                       GLsizei height) {
     if (!ctx && !buffer) {  // release the current context, as Mesa allows
         sgl::gl::setCurrentContext(nullptr);
         return GL_TRUE;

@@ -17,7 +17,7 @@ namespace {
 constexpr int W = 16, H = 12;
 
 class GlApi : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
         ASSERT_NE(ctx_, nullptr);
@@ -79,11 +79,19 @@ const std::vector<ErrorCase>& errorCases() {
         {"ShadeModelBad", {}, [] { glShadeModel(GL_LINE); }, GL_INVALID_ENUM},
         {"PolygonModeBadMode", {}, [] { glPolygonMode(GL_FRONT, GL_FRONT); }, GL_INVALID_ENUM},
         {"PolygonModeBadFace", {}, [] { glPolygonMode(GL_LINE, GL_LINE); }, GL_INVALID_ENUM},
-        {"BlendFuncSaturateAsDst", {}, [] { glBlendFunc(GL_ONE, GL_SRC_ALPHA_SATURATE); },
+        {"BlendFuncSaturateAsDst",
+         {},
+         [] { glBlendFunc(GL_ONE, GL_SRC_ALPHA_SATURATE); },
          GL_INVALID_ENUM},
         {"CullFaceBad", {}, [] { glCullFace(GL_CCW); }, GL_INVALID_ENUM},
         {"FrontFaceBad", {}, [] { glFrontFace(GL_BACK); }, GL_INVALID_ENUM},
-        {"GetIntegervBad", {}, [] { GLint v[16]; glGetIntegerv(0x7777, v); }, GL_INVALID_ENUM},
+        {"GetIntegervBad",
+         {},
+         [] {
+             GLint v[16];
+             glGetIntegerv(0x7777, v);
+         },
+         GL_INVALID_ENUM},
         {"GetStringBad", {}, [] { EXPECT_EQ(glGetString(GL_FLOAT), nullptr); }, GL_INVALID_ENUM},
         {"ViewportNegativeWidth", {}, [] { glViewport(0, 0, -1, 4); }, GL_INVALID_VALUE},
         {"ViewportNegativeHeight", {}, [] { glViewport(1, 1, 4, -3); }, GL_INVALID_VALUE},
@@ -96,19 +104,33 @@ const std::vector<ErrorCase>& errorCases() {
         {"OrthoEqualNearFar", {}, [] { glOrtho(-1, 1, -1, 1, 2, 2); }, GL_INVALID_VALUE},
         {"ClearBadBits", {}, [] { glClear(0x1); }, GL_INVALID_VALUE},
         {"EndWithoutBegin", {}, [] { glEnd(); }, GL_INVALID_OPERATION},
-        {"ViewportInsideBegin", {}, [] { inBeginEnd([] { glViewport(0, 0, 2, 2); }); },
+        {"ViewportInsideBegin",
+         {},
+         [] { inBeginEnd([] { glViewport(0, 0, 2, 2); }); },
          GL_INVALID_OPERATION},
-        {"MatrixModeInsideBegin", {}, [] { inBeginEnd([] { glMatrixMode(GL_PROJECTION); }); },
+        {"MatrixModeInsideBegin",
+         {},
+         [] { inBeginEnd([] { glMatrixMode(GL_PROJECTION); }); },
          GL_INVALID_OPERATION},
-        {"TranslateInsideBegin", {}, [] { inBeginEnd([] { glTranslatef(1, 2, 3); }); },
+        {"TranslateInsideBegin",
+         {},
+         [] { inBeginEnd([] { glTranslatef(1, 2, 3); }); },
          GL_INVALID_OPERATION},
-        {"PushMatrixInsideBegin", {}, [] { inBeginEnd([] { glPushMatrix(); }); },
+        {"PushMatrixInsideBegin",
+         {},
+         [] { inBeginEnd([] { glPushMatrix(); }); },
          GL_INVALID_OPERATION},
-        {"EnableInsideBegin", {}, [] { inBeginEnd([] { glEnable(GL_DEPTH_TEST); }); },
+        {"EnableInsideBegin",
+         {},
+         [] { inBeginEnd([] { glEnable(GL_DEPTH_TEST); }); },
          GL_INVALID_OPERATION},
-        {"LineWidthInsideBegin", {}, [] { inBeginEnd([] { glLineWidth(3.0f); }); },
+        {"LineWidthInsideBegin",
+         {},
+         [] { inBeginEnd([] { glLineWidth(3.0f); }); },
          GL_INVALID_OPERATION},
-        {"BeginInsideBegin", {}, [] { inBeginEnd([] { glBegin(GL_POINTS); }); },
+        {"BeginInsideBegin",
+         {},
+         [] { inBeginEnd([] { glBegin(GL_POINTS); }); },
          GL_INVALID_OPERATION},
         {"ModelviewOverflow",
          [] {
@@ -147,8 +169,8 @@ INSTANTIATE_TEST_SUITE_P(Table, GlError, ::testing::Range(size_t(0), errorCases(
                          [](const auto& p) { return std::string(errorCases()[p.param].name); });
 
 TEST_F(GlApi, FirstErrorIsKeptUntilGetError) {
-    glEnable(0x1234);           // INVALID_ENUM
-    glViewport(0, 0, -1, -1);   // INVALID_VALUE, not recorded
+    glEnable(0x1234);          // INVALID_ENUM
+    glViewport(0, 0, -1, -1);  // INVALID_VALUE, not recorded
     EXPECT_EQ(glGetError(), GLenum(GL_INVALID_ENUM));
     EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
@@ -223,8 +245,8 @@ TEST_F(GlApi, MatrixCallsMatchTransformH) {
     glTranslatef(1, 2, 3);
     glRotatef(30, 0, 1, 1);
     glScaled(2, 3, 4);
-    const sgl::mat4 expected = sgl::translate({1, 2, 3}) * sgl::rotateDegrees(30, {0, 1, 1}) *
-                               sgl::scale({2, 3, 4});
+    const sgl::mat4 expected =
+        sgl::translate({1, 2, 3}) * sgl::rotateDegrees(30, {0, 1, 1}) * sgl::scale({2, 3, 4});
     EXPECT_EQ(get(GL_MODELVIEW_MATRIX), expected);
     EXPECT_EQ(get(GL_PROJECTION_MATRIX), sgl::ortho(-3, 1, -2, 2, -1, 5));  // untouched
 
@@ -233,12 +255,14 @@ TEST_F(GlApi, MatrixCallsMatchTransformH) {
     glLoadIdentity();
     glMultMatrixd(m);
     glRotatef(90, 0, 0, 1);
-    EXPECT_EQ(get(GL_MODELVIEW_MATRIX), sgl::translate({5, 6, 7}) * sgl::rotateDegrees(90, {0, 0, 1}));
+    EXPECT_EQ(get(GL_MODELVIEW_MATRIX),
+              sgl::translate({5, 6, 7}) * sgl::rotateDegrees(90, {0, 0, 1}));
     GLfloat mf[16];
     glGetFloatv(GL_MODELVIEW_MATRIX, mf);
     glLoadIdentity();
     glLoadMatrixf(mf);
-    EXPECT_EQ(get(GL_MODELVIEW_MATRIX), sgl::translate({5, 6, 7}) * sgl::rotateDegrees(90, {0, 0, 1}));
+    EXPECT_EQ(get(GL_MODELVIEW_MATRIX),
+              sgl::translate({5, 6, 7}) * sgl::rotateDegrees(90, {0, 0, 1}));
     EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
 }
 
@@ -275,15 +299,22 @@ TEST_F(GlApi, FlatPolygonTakesFirstVertexColourAndTrianglesTheLast) {
     glOrtho(0, W, 0, H, -1, 1);
     glShadeModel(GL_FLAT);
     glBegin(GL_POLYGON);
-    glColor3f(1, 0, 0); glVertex2i(0, 0);
-    glColor3f(0, 1, 0); glVertex2i(8, 0);
-    glColor3f(0, 0, 1); glVertex2i(8, H);
-    glColor3f(1, 1, 1); glVertex2i(0, H);
+    glColor3f(1, 0, 0);
+    glVertex2i(0, 0);
+    glColor3f(0, 1, 0);
+    glVertex2i(8, 0);
+    glColor3f(0, 0, 1);
+    glVertex2i(8, H);
+    glColor3f(1, 1, 1);
+    glVertex2i(0, H);
     glEnd();
     glBegin(GL_TRIANGLES);
-    glColor3f(1, 0, 0); glVertex2i(8, 0);
-    glColor3f(0, 1, 0); glVertex2i(W, 0);
-    glColor3f(0, 0, 1); glVertex2i(W, H);
+    glColor3f(1, 0, 0);
+    glVertex2i(8, 0);
+    glColor3f(0, 1, 0);
+    glVertex2i(W, 0);
+    glColor3f(0, 0, 1);
+    glVertex2i(W, H);
     glEnd();
     auto px = [&](int x, int y) { return &pixels_[size_t(y * W + x) * 4]; };
     EXPECT_EQ(px(2, 5)[0], 255);  // polygon: first vertex red

@@ -48,7 +48,8 @@ TEST_P(GlDiff, MatchesMesa) {
     // Guard against a vacuous pass (both images blank): each program draws several colours.
     std::set<uint32_t> colours;
     for (size_t i = 0; i < mesa.size(); i += 4)
-        colours.insert(uint32_t(mesa[i]) | uint32_t(mesa[i + 1]) << 8 | uint32_t(mesa[i + 2]) << 16);
+        colours.insert(uint32_t(mesa[i]) | uint32_t(mesa[i + 1]) << 8 |
+                       uint32_t(mesa[i + 2]) << 16);
     EXPECT_GE(colours.size(), 3u) << "Mesa's image has almost nothing in it";
     int bad = 0, maxDiff = 0;
     std::string first;
@@ -58,10 +59,9 @@ TEST_P(GlDiff, MatchesMesa) {
         if (d > 1) {
             if (bad++ == 0) {
                 const size_t p = i / 4;
-                first = "first at x=" + std::to_string(p % Width) + " y=" +
-                        std::to_string(p / Width) + " channel " + std::to_string(i % 4) +
-                        ": mesa " + std::to_string(mesa[i]) + " softgl " +
-                        std::to_string(ours[i]);
+                first = "first at x=" + std::to_string(p % Width) +
+                        " y=" + std::to_string(p / Width) + " channel " + std::to_string(i % 4) +
+                        ": mesa " + std::to_string(mesa[i]) + " softgl " + std::to_string(ours[i]);
             }
         }
     }

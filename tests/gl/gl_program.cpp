@@ -30,9 +30,15 @@ void axes() {
     glRotatef(30.0f, 1.0f, 0.0f, 0.0f);
     glRotatef(-40.0f, 0.0f, 1.0f, 0.0f);
     glBegin(GL_LINES);
-    glColor3f(1, 0, 0); glVertex3f(0, 0, 0); glVertex3f(1.5f, 0, 0);
-    glColor3f(0, 1, 0); glVertex3f(0, 0, 0); glVertex3f(0, 1.5f, 0);
-    glColor3f(0, 0, 1); glVertex3f(0, 0, 0); glVertex3f(0, 0, 1.5f);
+    glColor3f(1, 0, 0);
+    glVertex3f(0, 0, 0);
+    glVertex3f(1.5f, 0, 0);
+    glColor3f(0, 1, 0);
+    glVertex3f(0, 0, 0);
+    glVertex3f(0, 1.5f, 0);
+    glColor3f(0, 0, 1);
+    glVertex3f(0, 0, 0);
+    glVertex3f(0, 0, 1.5f);
     glEnd();
 }
 
@@ -48,9 +54,12 @@ void smoothTriangle() {
     glLoadIdentity();
     glShadeModel(GL_SMOOTH);
     glBegin(GL_TRIANGLES);
-    glColor3f(1, 0, 0); glVertex2f(-0.9f, -0.8f);
-    glColor3f(0, 1, 0); glVertex2f(0.85f, -0.6f);
-    glColor3f(0, 0, 1); glVertex2f(-0.1f, 0.9f);
+    glColor3f(1, 0, 0);
+    glVertex2f(-0.9f, -0.8f);
+    glColor3f(0, 1, 0);
+    glVertex2f(0.85f, -0.6f);
+    glColor3f(0, 0, 1);
+    glVertex2f(-0.1f, 0.9f);
     glEnd();
 }
 
@@ -76,7 +85,7 @@ void cube() {
                                     {-1, -1, 1},  {1, -1, 1},  {1, 1, 1},  {-1, 1, 1}};
     static const int faces[6][4] = {{4, 5, 6, 7}, {1, 0, 3, 2}, {5, 1, 2, 6},
                                     {0, 4, 7, 3}, {7, 6, 2, 3}, {0, 1, 5, 4}};
-    static const GLubyte colors[6][3] = {{255, 0, 0}, {0, 255, 0},   {0, 0, 255},
+    static const GLubyte colors[6][3] = {{255, 0, 0},   {0, 255, 0},   {0, 0, 255},
                                          {255, 255, 0}, {0, 255, 255}, {255, 0, 255}};
     glBegin(GL_QUADS);
     for (int f = 0; f < 6; ++f) {
@@ -88,8 +97,10 @@ void cube() {
     // A second, interpenetrating quad to exercise the depth test across draws.
     glBegin(GL_QUADS);
     glColor3f(1, 1, 1);
-    glVertex3f(-1.5f, -0.2f, -1.5f); glVertex3f(1.5f, -0.2f, -1.5f);
-    glVertex3f(1.5f, -0.2f, 1.5f);   glVertex3f(-1.5f, -0.2f, 1.5f);
+    glVertex3f(-1.5f, -0.2f, -1.5f);
+    glVertex3f(1.5f, -0.2f, -1.5f);
+    glVertex3f(1.5f, -0.2f, 1.5f);
+    glVertex3f(-1.5f, -0.2f, 1.5f);
     glEnd();
 }
 
@@ -113,17 +124,26 @@ void flatShading() {
     }
     glEnd();
     glBegin(GL_POLYGON);
-    glColor3f(1, 1, 0); glVertex2f(44.5f, 6.25f);
-    glColor3f(1, 0, 0); glVertex2f(60.0f, 12.0f);
-    glColor3f(0, 1, 0); glVertex2f(58.0f, 30.0f);
-    glColor3f(0, 0, 1); glVertex2f(46.0f, 40.0f);
-    glColor3f(1, 0, 1); glVertex2f(38.0f, 24.0f);
+    glColor3f(1, 1, 0);
+    glVertex2f(44.5f, 6.25f);
+    glColor3f(1, 0, 0);
+    glVertex2f(60.0f, 12.0f);
+    glColor3f(0, 1, 0);
+    glVertex2f(58.0f, 30.0f);
+    glColor3f(0, 0, 1);
+    glVertex2f(46.0f, 40.0f);
+    glColor3f(1, 0, 1);
+    glVertex2f(38.0f, 24.0f);
     glEnd();
     glBegin(GL_TRIANGLE_FAN);
-    glColor3f(0, 1, 1); glVertex2f(18, 34);
-    glColor3f(1, 0, 0); glVertex2f(30, 30);
-    glColor3f(0, 1, 0); glVertex2f(28, 44);
-    glColor3f(0, 0, 1); glVertex2f(10, 45);
+    glColor3f(0, 1, 1);
+    glVertex2f(18, 34);
+    glColor3f(1, 0, 0);
+    glVertex2f(30, 30);
+    glColor3f(0, 1, 0);
+    glVertex2f(28, 44);
+    glColor3f(0, 0, 1);
+    glVertex2f(10, 45);
     glEnd();
 }
 
@@ -132,7 +152,9 @@ struct Entry {
     void (*run)();
 };
 const Entry programs[] = {
-    {"axes", axes}, {"smooth_triangle", smoothTriangle}, {"cube", cube},
+    {"axes", axes},
+    {"smooth_triangle", smoothTriangle},
+    {"cube", cube},
     {"flat_shading", flatShading},
 };
 
