@@ -26,6 +26,9 @@ sgl::DepthFormat depthFormatFor(GLint depthBits) {
     return sgl::DepthFormat::D32F;
 }
 
+/// The OSMesa context made current on this thread (its Context is gl::currentContext()).
+thread_local OSMesaContext currentOsmesa = nullptr;
+
 }  // namespace
 
 extern "C" {
@@ -47,6 +50,7 @@ OSMesaContext GLAPIENTRY OSMesaCreateContext(GLenum format, OSMesaContext sharel
 void GLAPIENTRY OSMesaDestroyContext(OSMesaContext ctx) {
     if (!ctx) return;
     if (sgl::gl::currentContext() == &ctx->gl) sgl::gl::setCurrentContext(nullptr);
+    if (currentOsmesa == ctx) currentOsmesa = nullptr;
     delete ctx;
 }
 
@@ -54,6 +58,7 @@ GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GLenum t
                                        GLsizei height) {
     if (!ctx && !buffer) {  // release the current context, as Mesa allows
         sgl::gl::setCurrentContext(nullptr);
+        currentOsmesa = nullptr;
         return GL_TRUE;
     }
     if (!ctx || !buffer || type != GL_UNSIGNED_BYTE || width < 1 || height < 1) return GL_FALSE;
@@ -62,16 +67,14 @@ GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GLenum t
     if (!fb.ok()) return GL_FALSE;
     ctx->gl.bindFramebuffer(std::move(fb).value());
     sgl::gl::setCurrentContext(&ctx->gl);
+    currentOsmesa = ctx;
     return GL_TRUE;
 }
 
 OSMesaContext GLAPIENTRY OSMesaGetCurrentContext(void) {
-    sgl::gl::Context* cur = sgl::gl::currentContext();
-    if (!cur) return nullptr;
-    // The Context is the first member of osmesa_context (standard layout is not required:
-    // every Context made current here lives inside an osmesa_context).
-    return reinterpret_cast<OSMesaContext>(reinterpret_cast<char*>(cur) -
-                                           offsetof(osmesa_context, gl));
+    // Another API may have made a different Context current since (none does yet).
+    return currentOsmesa && sgl::gl::currentContext() == &currentOsmesa->gl ? currentOsmesa
+                                                                              : nullptr;
 }
 
 }  // extern "C"
