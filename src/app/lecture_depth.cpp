@@ -135,19 +135,33 @@ Result<DepthFormat> depthFormatParam(const Params& params) {
     return Error("depth-bits=" + bits + ": expected 16, 24 or 32");
 }
 
+/// The 2015 pages draw into a buffer of the chosen depth-bits (copied to the target at the
+/// end), with the depth test on and glPolygonOffset(1, 1) set (enabled per draw).
+struct DepthDemo {
+    DepthFormat format;
+    std::unique_ptr<Framebuffer> work;  // heap: `gl` keeps a reference to it
+    std::unique_ptr<LegacyGL> gl;
+};
+Result<DepthDemo> beginDepthDemo(const Framebuffer& fb, const Params& params) {
+    Result<DepthFormat> format = depthFormatParam(params);
+    if (!format) return format.error();
+    Result<Framebuffer> work = Framebuffer::create(fb.width(), fb.height(), *format);
+    if (!work) return work.error();
+    DepthDemo d{*format, std::make_unique<Framebuffer>(std::move(work).value()), nullptr};
+    d.gl = makeDemoGL(*d.work);
+    d.gl->enable(LegacyGL::Cap::DepthTest);
+    d.gl->polygonOffset(1.0f, 1.0f);
+    return d;
+}
+
 Status renderZFighting(Framebuffer& fb, const Params& params) {
     Result<OrbitCamera> camera = cameraFromParams(params, float(fb.width()));
     if (!camera) return camera.error();
     const float planeY = float(params.getFloat("plane-y"));
     const bool offset = params.getBool("polygon-offset");
-    Result<DepthFormat> format = depthFormatParam(params);
-    if (!format) return format.error();
-    Result<Framebuffer> work = Framebuffer::create(fb.width(), fb.height(), *format);
-    if (!work) return work.error();
-
-    std::unique_ptr<LegacyGL> gl = makeDemoGL(*work);
-    gl->enable(LegacyGL::Cap::DepthTest);
-    gl->polygonOffset(1.0f, 1.0f);
+    Result<DepthDemo> demo = beginDepthDemo(fb, params);
+    if (!demo) return demo.error();
+    LegacyGL* gl = demo->gl.get();
     gl->clearColor(White);
     gl->clear(true, true);
     setProjectionAndCamera(*gl, DemoFovyRadians, 0.1f, 1000.0f, *camera);
@@ -173,7 +187,7 @@ Status renderZFighting(Framebuffer& fb, const Params& params) {
     fillThenLine(drawutil::cube(drawutil::DrawMode::Fill, 10),
                  drawutil::cube(drawutil::DrawMode::Line, 10), DemoBlue);
     if (Status s = gl->status(); !s) return s;
-    copyColor(*work, fb);
+    copyColor(*demo->work, fb);
     return Ok{};
 }
 
@@ -197,23 +211,18 @@ Status renderDepthRange(Framebuffer& fb, const Params& params) {
     if (!camera) return camera.error();
     const float zNear = float(params.getFloat("znear")), zFar = float(params.getFloat("zfar"));
     if (Status s = checkNearFar(zNear, zFar); !s) return s;
-    Result<DepthFormat> format = depthFormatParam(params);
-    if (!format) return format.error();
-    // Draw into a buffer of the chosen depth format, then copy the colours.
-    Result<Framebuffer> work = Framebuffer::create(fb.width(), fb.height(), *format);
-    if (!work) return work.error();
-    std::unique_ptr<LegacyGL> gl = makeDemoGL(*work);
-    gl->enable(LegacyGL::Cap::DepthTest);
-    gl->polygonOffset(1.0f, 1.0f);
+    Result<DepthDemo> demo = beginDepthDemo(fb, params);
+    if (!demo) return demo.error();
+    LegacyGL* gl = demo->gl.get();
     gl->clearColor(White);
     gl->clear(true, true);
     drawDepthRangeScene(*gl, *camera, zNear, zFar, params.getBool("polygon-offset"));
     if (Status s = gl->status(); !s) return s;
-    copyColor(*work, fb);
+    copyColor(*demo->work, fb);
     const int s = textScaleFor(fb.height());
     drawText(fb, 4 * s, 4 * s,
              stringPrintf("ZNEAR %g  ZFAR %g  DEPTH %d BITS", double(zNear), double(zFar),
-                          depthBits(*format)),
+                          depthBits(demo->format)),
              vec3(0.0f), s);
     return Ok{};
 }
@@ -223,13 +232,10 @@ Status renderDepthRange(Framebuffer& fb, const Params& params) {
 Status renderDepthRangeLecture(Framebuffer& fb, const Params& params) {
     Result<OrbitCamera> camera = cameraFromParams(params, float(fb.width()) / 2.0f);
     if (!camera) return camera.error();
-    Result<DepthFormat> format = depthFormatParam(params);
-    if (!format) return format.error();
-    Result<Framebuffer> work = Framebuffer::create(fb.width(), fb.height(), *format);
-    if (!work) return work.error();
-    std::unique_ptr<LegacyGL> gl = makeDemoGL(*work);
-    gl->enable(LegacyGL::Cap::DepthTest);
-    gl->polygonOffset(1.0f, 1.0f);
+    Result<DepthDemo> demo = beginDepthDemo(fb, params);
+    if (!demo) return demo.error();
+    LegacyGL* gl = demo->gl.get();
+    Framebuffer* work = demo->work.get();
     const float ranges[2][2] = {{0.0001f, 1000.0f}, {50.0f, 100.0f}};
     for (int i = 0; i < 2; ++i) {
         const Rect r = panelRect(*work, i, 0, 2, 1);
@@ -243,7 +249,7 @@ Status renderDepthRangeLecture(Framebuffer& fb, const Params& params) {
         const ivec2 at = panelTopLeft(fb, panelRect(fb, i, 0, 2, 1));
         drawText(fb, at.x + 4 * s, at.y + 4 * s,
                  stringPrintf("ZNEAR=%g\nZFAR =%g\n%d-BIT DEPTH", double(ranges[i][0]),
-                              double(ranges[i][1]), depthBits(*format)),
+                              double(ranges[i][1]), depthBits(demo->format)),
                  vec3(0.0f), s);
     }
     // The panel border.
