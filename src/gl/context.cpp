@@ -163,6 +163,8 @@ void Context::bindFramebuffer(Framebuffer&& fb) {
     }
 }
 
+void Context::recordCommand(ListCommand cmd) { listBeingCompiled_.push_back(std::move(cmd)); }
+
 void Context::setError(GLenum error) {
     if (error_ == GL_NO_ERROR) error_ = error;
 }

@@ -9,11 +9,14 @@
 
 #include <GL/gl.h>
 
+#include <functional>
 #include <optional>
 #include <vector>
 
 #include "math/mat.h"
 #include "math/vec.h"
+#include "gl/pixel_transfer.h"
+#include "gl/texture.h"
 #include "raster/framebuffer.h"
 #include "raster/pipeline.h"
 #include "raster/state.h"
@@ -49,6 +52,10 @@ struct ImmediateVertex {
     vec4 position;
     vec4 color;
 };
+
+class Context;
+/// One command compiled into a display list: run with the executing context (gl/dispatch.h).
+using ListCommand = std::function<void(Context&)>;
 
 class Context {
   public:
@@ -118,6 +125,17 @@ class Context {
     void getIntegerv(GLenum pname, GLint* out);
     const GLubyte* getString(GLenum name);
 
+    // Display lists (gl/display_list.cpp). @see GL 1.5 §5.4
+    bool compilingList() const { return compiling_ != 0; }
+    bool executingWhileCompiling() const { return compileAndExecute_; }
+    void recordCommand(ListCommand cmd);
+
+    // Texture and pixel-transfer state (gl/texture.*, gl/pixel_transfer.*).
+    TextureManager& textures() { return textures_; }
+    const TextureManager& textures() const { return textures_; }
+    PixelStore& pixelStore() { return pixelStore_; }
+    bool texture2DEnabled() const { return texture2D_; }
+
     // State read by tests and by the draw.
     GLenum matrixModeValue() const { return matrixMode_; }
     const MatrixStack& stack(GLenum mode) const;
@@ -160,6 +178,14 @@ class Context {
     GLenum blendSrc_ = GL_ONE, blendDst_ = GL_ZERO, blendEq_ = GL_FUNC_ADD;
     GLenum polygonModeFront_ = GL_FILL, polygonModeBack_ = GL_FILL;
     GLenum shadeModel_ = GL_SMOOTH;
+
+    TextureManager textures_;
+    PixelStore pixelStore_;
+    bool texture2D_ = false;  ///< glEnable(GL_TEXTURE_2D)
+
+    GLuint compiling_ = 0;  ///< the list being compiled by glNewList, 0 when none
+    bool compileAndExecute_ = false;
+    std::vector<ListCommand> listBeingCompiled_;
 
     std::optional<GLenum> primitive_;  ///< set between glBegin and glEnd
     std::vector<ImmediateVertex> vertices_;

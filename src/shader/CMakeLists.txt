@@ -1,2 +1,2 @@
-add_library(softgl_shader STATIC shader.cpp builtin_programs.cpp)
+add_library(softgl_shader STATIC shader.cpp builtin_programs.cpp texture.cpp)
 target_link_libraries(softgl_shader PUBLIC softgl_math softgl_util)
