@@ -176,6 +176,11 @@ LegacyGL::Mode modeOf(Topology t) {
             return LegacyGL::Mode::TriangleStrip;
         case Topology::TriangleFan:
             return LegacyGL::Mode::TriangleFan;
+        case Topology::Quads:
+            return LegacyGL::Mode::Quads;
+        case Topology::QuadStrip:
+        case Topology::Polygon:
+            break;  // drawutil geometry never uses these
     }
     return LegacyGL::Mode::Triangles;
 }

@@ -143,6 +143,10 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
 
     const int nv = verticesPerPrimitive(topology);
     const float lineWidth = state.lineWidth;
+    // GL edge flags apply to independent triangles, quads and polygons (GL 1.5 §2.6.2).
+    const bool vertexEdgeFlags = !shaded_.edge.empty() &&
+                                 (topology == Topology::Triangles || topology == Topology::Quads ||
+                                  topology == Topology::Polygon);
     for (const AssembledPrimitive& p : primitives_) {
         bool ok = true;
         for (int i = 0; i < nv; ++i)
@@ -156,7 +160,11 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
         const float* pv = shaded_.at(p.provoking);
         if (nv == 3) {
             const float* const tri[3] = {v[0], v[1], v[2]};
-            emitTriangle(tri, pv, b, stats);
+            uint8_t edges = p.edges;
+            if (vertexEdgeFlags)
+                for (int i = 0; i < 3; ++i)
+                    if (!shaded_.edge[p.v[i]]) edges &= uint8_t(~(1u << i));
+            emitTriangle(tri, pv, edges, b, stats);
         } else if (nv == 2) {
             emitLine(v[0], v[1], pv, lineWidth, 0.0, true, b, stats);
         } else {
@@ -174,8 +182,8 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
     return stats;
 }
 
-void Renderer::emitTriangle(const float* const (&v)[3], const float* provoking, Batch& b,
-                            DrawStats& stats) {
+void Renderer::emitTriangle(const float* const (&v)[3], const float* provoking, uint8_t edges,
+                            Batch& b, DrawStats& stats) {
     const PipelineState& st = *b.state;
     // Clip: trivially reject when all three are outside one plane, accept when none is out.
     const uint32_t c0 = b.planes.outcode(v[0]), c1 = b.planes.outcode(v[1]),
@@ -240,8 +248,10 @@ void Renderer::emitTriangle(const float* const (&v)[3], const float* provoking, 
         return;
     }
 
-    // Line and point modes draw the original triangle's edges or vertices (edges made by
-    // clipping are not drawn), with the polygon's offset and facing.
+    // Line and point modes draw the original triangle's boundary edges (`edges`), or the
+    // vertices that start them (GL 1.5 §3.5.4); edges made by clipping are not drawn. Both
+    // take the polygon's offset and facing.
+    if (edges == 0) return;
     double offset = 0.0;
     if (offsetOn) {
         const WindowVertex tw[3] = {w[0], w[1], w[2]};
@@ -254,9 +264,11 @@ void Renderer::emitTriangle(const float* const (&v)[3], const float* provoking, 
     }
     if (mode == PolygonMode::Line) {
         for (int i = 0; i < 3; ++i)
-            emitLine(v[i], v[(i + 1) % 3], provoking, st.lineWidth, offset, front, b, stats);
+            if (edges & (1u << i))
+                emitLine(v[i], v[(i + 1) % 3], provoking, st.lineWidth, offset, front, b, stats);
     } else {
-        for (int i = 0; i < 3; ++i) emitPoint(v[i], offset, front, b, stats);
+        for (int i = 0; i < 3; ++i)
+            if (edges & (1u << i)) emitPoint(v[i], offset, front, b, stats);
     }
 }
 

@@ -49,8 +49,8 @@ public:
 
 private:
     struct Batch;
-    void emitTriangle(const float* const (&v)[3], const float* provoking, Batch& b,
-                      DrawStats& stats);
+    void emitTriangle(const float* const (&v)[3], const float* provoking, uint8_t edges,
+                      Batch& b, DrawStats& stats);
     void emitLine(const float* a, const float* b, const float* provoking, float width,
                   double depthOffset, bool frontFacing, Batch& batch, DrawStats& stats);
     void emitPoint(const float* v, double depthOffset, bool frontFacing, Batch& batch,

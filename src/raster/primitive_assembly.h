@@ -15,6 +15,10 @@ namespace sgl {
 struct AssembledPrimitive {
     uint32_t v[3] = {0, 0, 0};
     uint32_t provoking = 0;
+    /// Triangles: bit i set when edge v[i] -> v[(i + 1) % 3] is an edge of the original
+    /// polygon (not a diagonal added by splitting quads and polygons). Polygon modes LINE and
+    /// POINT draw only those edges and the vertices that start them.
+    uint8_t edges = 7;
 };
 
 /// Number of vertices per primitive of a topology (1, 2 or 3).

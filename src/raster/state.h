@@ -18,6 +18,11 @@ enum class Topology : uint8_t {
     Triangles,
     TriangleStrip,
     TriangleFan,
+    // The classic GL polygons, split into triangles whose inner edges are flagged so that
+    // polygon modes LINE and POINT draw only the outline (GL 1.5 §2.6.1, §3.5.4).
+    Quads,      ///< independent quads v0 v1 v2 v3
+    QuadStrip,  ///< quad k is v(2k) v(2k+1) v(2k+3) v(2k+2)
+    Polygon,    ///< one convex polygon
 };
 
 enum class IndexType : uint8_t { None, UInt8, UInt16, UInt32 };

@@ -38,6 +38,15 @@ Shaded shadeOne(const Program& program, const VertexAttribs& in, uint32_t index,
     return finite ? Shaded::Ok : Shaded::NonFinite;
 }
 
+/// True when some edge flag may be clear, so ShadedVertices::edge must be filled.
+bool hasEdgeFlags(const VertexAttribs& in) {
+    return in.edgeFlag.data != nullptr || in.edgeFlag.constant.x == 0.0f;
+}
+
+uint8_t edgeFlagOf(const VertexAttribs& in, uint32_t index) {
+    return in.edgeFlag.fetch(index).x != 0.0f ? 1 : 0;
+}
+
 }  // namespace
 
 uint32_t shadeVertexRange(const Program& program, const VertexAttribs& in, uint32_t first,
@@ -51,6 +60,11 @@ uint32_t shadeVertexRange(const Program& program, const VertexAttribs& in, uint3
         out.valid[i] = r == Shaded::Ok ? 1 : 0;
         bad += r == Shaded::Unwritten ? 1 : 0;
     }
+    out.edge.clear();
+    if (hasEdgeFlags(in)) {
+        out.edge.resize(count);
+        for (uint32_t i = 0; i < count; ++i) out.edge[i] = edgeFlagOf(in, first + i);
+    }
     return bad;
 }
 
@@ -60,6 +74,8 @@ uint32_t shadeIndexedVertices(const Program& program, const VertexAttribs& in,
     out.stride = ShadedVertices::VaryingOffset + varyingCount;
     out.data.clear();
     out.valid.clear();
+    out.edge.clear();
+    const bool edges = hasEdgeFlags(in);
     uint32_t lo = std::numeric_limits<uint32_t>::max(), hi = 0;
     for (uint32_t i : indices) {
         lo = std::min(lo, i);
@@ -88,6 +104,7 @@ uint32_t shadeIndexedVertices(const Program& program, const VertexAttribs& in,
             out.data.resize(size_t(slots) * size_t(out.stride));
             const Shaded r = shadeOne(program, in, index, varyingCount, out.at(*slot));
             out.valid.push_back(r == Shaded::Ok ? 1 : 0);
+            if (edges) out.edge.push_back(edgeFlagOf(in, index));
             bad += r == Shaded::Unwritten ? 1 : 0;
         }
         index = *slot;

@@ -19,6 +19,8 @@ struct ShadedVertices {
     int stride = VaryingOffset;
     std::vector<float> data;
     std::vector<uint8_t> valid;  ///< per slot: 1 when the vertex wrote a finite gl_Position
+    /// Per slot edge flag (VertexAttribs::edgeFlag); empty when every flag is set.
+    std::vector<uint8_t> edge;
 
     const float* at(uint32_t slot) const { return data.data() + size_t(slot) * size_t(stride); }
     float* at(uint32_t slot) { return data.data() + size_t(slot) * size_t(stride); }

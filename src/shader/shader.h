@@ -44,6 +44,10 @@ struct AttribArray {
 struct VertexAttribs {
     std::array<AttribArray, MaxAttributes> attrib{};
     uint32_t vertexCount = 0;
+    /// GL edge flags (glEdgeFlag / glEdgeFlagPointer): x != 0 marks the polygon edge that
+    /// starts at the vertex as a boundary edge; polygon modes LINE and POINT draw only
+    /// boundary edges and their first vertices. Used by Triangles, Quads and Polygon only.
+    AttribArray edgeFlag{.constant = {1, 0, 0, 1}};
 };
 
 /// What the vertex stage writes for one vertex. gl_Position is in clip space.

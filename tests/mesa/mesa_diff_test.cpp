@@ -880,6 +880,62 @@ TEST(MesaDiff, GouraudTriangles) {
     EXPECT_EQ(tally.pixelsOver, 0);
 }
 
+// GL_QUADS, GL_QUAD_STRIP and GL_POLYGON with a random colour per vertex (non-planar in
+// colour, so the interpolation shows which diagonal each quad is split along) and flat
+// shading (which vertex provokes), inside the viewport. Polygon vertices lie on a circle, so
+// each polygon is convex; quads are convex too (a jittered rectangle).
+TEST(MesaDiff, ClassicPolygons) {
+    const Expectation e = expectation("classic_polygons", "channel");
+    constexpr int Size = 64;
+    Rng rng(1729);
+    Tally tally("classic_polygons", int(e.tolerance));
+    for (int i = 0; i < 45; ++i) {
+        const Topology t = i % 3 == 0 ? Topology::Quads
+                           : i % 3 == 1 ? Topology::QuadStrip
+                                        : Topology::Polygon;
+        std::vector<WinVertex> v;
+        if (t == Topology::Polygon) {
+            const int n = rng.uniformInt(3, 9);
+            const double cx = rng.grid(24, 40), cy = rng.grid(24, 40), r = rng.uniform(8, 22);
+            const double phase = rng.uniform(0, 6.28);
+            for (int k = 0; k < n; ++k) {
+                const double a = phase + 6.283185307179586 * k / n;  // counter-clockwise
+                v.push_back({std::floor((cx + r * std::cos(a)) * 256) / 256,
+                             std::floor((cy + r * std::sin(a)) * 256) / 256});
+            }
+        } else if (t == Topology::Quads) {
+            for (int q = 0; q < 3; ++q) {
+                const double x0 = rng.grid(2, 30), y0 = rng.grid(2, 30);
+                const double x1 = x0 + rng.grid(8, 30), y1 = y0 + rng.grid(8, 30);
+                const double j = 3.0;
+                v.push_back({x0 + rng.grid(0, j), y0 + rng.grid(0, j)});
+                v.push_back({x1 - rng.grid(0, j), y0 + rng.grid(0, j)});
+                v.push_back({x1 - rng.grid(0, j), y1 - rng.grid(0, j)});
+                v.push_back({x0 + rng.grid(0, j), y1 - rng.grid(0, j)});
+            }
+        } else {
+            const int quads = rng.uniformInt(1, 5);
+            for (int k = 0; k <= quads; ++k) {
+                const double x = 4 + k * 56.0 / quads + rng.grid(-2, 2);
+                v.push_back({x, rng.grid(4, 20)});
+                v.push_back({x, rng.grid(40, 60)});
+            }
+        }
+        for (auto& p : v) p.color = rng.color();
+        if (i % 2 == 1) std::reverse(v.begin(), v.end());  // both windings
+        Scene scene;
+        scene.width = scene.height = Size;
+        SceneDraw d = drawOf(t, v, Size, Size);
+        d.flatShading = i % 4 == 3;
+        scene.draws.push_back(d);
+        Rendered r;
+        if (!renderBoth(scene, r)) return;
+        tally.add(scene, r);
+    }
+    tally.print();
+    EXPECT_EQ(tally.pixelsOver, 0);
+}
+
 // glFrustum projection, smooth colours, some triangles crossing the near plane.
 TEST(MesaDiff, PerspectiveTriangles) {
     const Expectation eColor = expectation("perspective_color", "channel");

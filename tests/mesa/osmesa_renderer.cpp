@@ -22,6 +22,9 @@ GLenum glTopology(Topology t) {
         case Topology::Triangles: return GL_TRIANGLES;
         case Topology::TriangleStrip: return GL_TRIANGLE_STRIP;
         case Topology::TriangleFan: return GL_TRIANGLE_FAN;
+        case Topology::Quads: return GL_QUADS;
+        case Topology::QuadStrip: return GL_QUAD_STRIP;
+        case Topology::Polygon: return GL_POLYGON;
     }
     return GL_POINTS;
 }

@@ -30,7 +30,8 @@ public:
     PipelineState& state() { return state_; }
     Framebuffer& fb() { return fb_; }
 
-    DrawStats draw(Topology t, const std::vector<dvec2>& window) {
+    DrawStats draw(Topology t, const std::vector<dvec2>& window,
+                   const std::vector<uint8_t>* edgeFlags = nullptr) {
         fb_.clearColor(vec4(0, 0, 0, 0));
         fb_.clearDepth(1.0);
         std::vector<vec4> pos;
@@ -38,9 +39,22 @@ public:
         DrawCall dc;
         dc.topology = t;
         dc.count = uint32_t(pos.size());
-        Result<DrawStats> r = renderer_.draw(fb_, state_, program_, harness::makeAttribs(pos), dc);
+        VertexAttribs attribs = harness::makeAttribs(pos);
+        if (edgeFlags) {
+            attribs.edgeFlag.data = edgeFlags->data();
+            attribs.edgeFlag.type = AttribType::UInt8;
+            attribs.edgeFlag.size = 1;
+        }
+        Result<DrawStats> r = renderer_.draw(fb_, state_, program_, attribs, dc);
         EXPECT_TRUE(r.ok());
         return r.ok() ? *r : DrawStats{};
+    }
+    /// Hit count per pixel.
+    std::vector<int> counts() const {
+        std::vector<int> c;
+        for (int y = 0; y < S; ++y)
+            for (int x = 0; x < S; ++x) c.push_back(fb_.color(x, y)[0]);
+        return c;
     }
     /// Pixels hit (any count), and whether any was hit more than once.
     std::set<std::pair<int, int>> lit(bool* twice = nullptr) const {
@@ -238,6 +252,111 @@ TEST(PolygonMode, FrontAndBackModesFollowFacing) {
     h.state().frontFace = FrontFace::CW;
     h.draw(Topology::Triangles, cw);
     EXPECT_EQ(h.lit().size(), filled);
+}
+
+// GL_QUADS, GL_QUAD_STRIP and GL_POLYGON (GL 1.5 §2.6.1): filled, each pixel of the polygon
+// once; in line mode exactly the outline, as GL_LINES of the polygon's edges in its order; in
+// point mode each vertex once (GL 1.5 §3.5.4: only vertices that start boundary edges).
+struct ClassicCase {
+    Topology topology;
+    std::vector<dvec2> v;
+    std::vector<dvec2> outline;  ///< the boundary edges as GL_LINES pairs
+    size_t vertices;             ///< distinct vertices
+};
+
+std::vector<ClassicCase> classicCases() {
+    const std::vector<dvec2> quad1 = {{4.3, 3.7}, {30.2, 6.1}, {28.9, 29.4}, {6.6, 27.2}};
+    const std::vector<dvec2> quad2 = {{36.4, 33.1}, {60.7, 35.5}, {58.2, 60.3}, {38.8, 57.9}};
+    ClassicCase quads{Topology::Quads, quad1, {}, 8};
+    quads.v.insert(quads.v.end(), quad2.begin(), quad2.end());
+    for (const auto* q : {&quad1, &quad2})
+        for (int i = 0; i < 4; ++i) {
+            quads.outline.push_back((*q)[size_t(i)]);
+            quads.outline.push_back((*q)[size_t((i + 1) % 4)]);
+        }
+    // Quad strip: quad k is v(2k) v(2k+1) v(2k+3) v(2k+2).
+    ClassicCase strip{Topology::QuadStrip,
+                      {{5.2, 10.1}, {6.3, 50.4}, {25.7, 12.6}, {24.1, 52.3}, {45.5, 9.2}, {47.8, 49.9}},
+                      {},
+                      6};
+    for (size_t k = 0; k + 3 < strip.v.size(); k += 2) {
+        const dvec2 q[4] = {strip.v[k], strip.v[k + 1], strip.v[k + 3], strip.v[k + 2]};
+        for (int i = 0; i < 4; ++i) {
+            strip.outline.push_back(q[i]);
+            strip.outline.push_back(q[(i + 1) % 4]);
+        }
+    }
+    ClassicCase poly{Topology::Polygon, {}, {}, 7};
+    for (int i = 0; i < 7; ++i) {
+        const double a = 0.3 + 6.283185307179586 * i / 7;
+        poly.v.push_back({32.1 + 25.3 * std::cos(a), 31.7 + 24.9 * std::sin(a)});
+    }
+    for (size_t i = 0; i < poly.v.size(); ++i) {
+        poly.outline.push_back(poly.v[i]);
+        poly.outline.push_back(poly.v[(i + 1) % poly.v.size()]);
+    }
+    return {quads, strip, poly};
+}
+
+TEST(ClassicPolygons, FillLineAndPointModes) {
+    for (const ClassicCase& c : classicCases()) {
+        SCOPED_TRACE(int(c.topology));
+        LineHarness h;
+        bool twice = true;
+        const DrawStats filled = h.draw(c.topology, c.v);
+        const auto area = h.lit(&twice);
+        EXPECT_FALSE(twice) << "a pixel was drawn twice: shared diagonals must be watertight";
+        EXPECT_GT(area.size(), 400u);
+        EXPECT_EQ(filled.primitives, primitiveCount(c.topology, c.v.size()));
+        h.state().polygonModeFront = h.state().polygonModeBack = PolygonMode::Line;
+        h.draw(c.topology, c.v);
+        const std::vector<int> lineMode = h.counts();
+        h.state().polygonModeFront = h.state().polygonModeBack = PolygonMode::Fill;
+        h.draw(Topology::Lines, c.outline);
+        EXPECT_EQ(lineMode, h.counts()) << "line mode must draw exactly the outline";
+        h.state().polygonModeFront = h.state().polygonModeBack = PolygonMode::Point;
+        h.draw(c.topology, c.v);
+        // A quad strip draws each quad's corners, so inner vertices are shared by two quads.
+        const auto pts = h.lit(&twice);
+        EXPECT_EQ(pts.size(), c.vertices);
+        if (c.topology != Topology::QuadStrip) EXPECT_FALSE(twice);
+    }
+}
+
+TEST(ClassicPolygons, PrimitiveCounts) {
+    EXPECT_EQ(primitiveCount(Topology::Quads, 7), 2u);  // one quad, two triangles
+    EXPECT_EQ(primitiveCount(Topology::Quads, 8), 4u);
+    EXPECT_EQ(primitiveCount(Topology::QuadStrip, 3), 0u);
+    EXPECT_EQ(primitiveCount(Topology::QuadStrip, 5), 2u);  // trailing odd vertex ignored
+    EXPECT_EQ(primitiveCount(Topology::QuadStrip, 6), 4u);
+    EXPECT_EQ(primitiveCount(Topology::Polygon, 2), 0u);
+    EXPECT_EQ(primitiveCount(Topology::Polygon, 9), 7u);
+}
+
+// glEdgeFlag: a clear flag on a vertex removes the edge that starts there, in line mode, and
+// the vertex itself in point mode; fill is unaffected. Strips ignore edge flags.
+TEST(ClassicPolygons, EdgeFlags) {
+    LineHarness h;
+    const std::vector<dvec2> tri = {{5.5, 5.5}, {50.5, 5.5}, {5.5, 50.5}};
+    const std::vector<uint8_t> flags = {1, 0, 1};  // no edge v1 -> v2 (the diagonal)
+    h.draw(Topology::Triangles, tri);
+    const auto filled = h.lit();
+    EXPECT_EQ(h.draw(Topology::Triangles, tri, &flags).fragments, filled.size());
+    h.state().polygonModeFront = h.state().polygonModeBack = PolygonMode::Line;
+    h.draw(Topology::Triangles, tri, &flags);
+    const std::vector<int> flagged = h.counts();
+    h.state().polygonModeFront = h.state().polygonModeBack = PolygonMode::Fill;
+    h.draw(Topology::Lines, {tri[0], tri[1], tri[2], tri[0]});
+    EXPECT_EQ(flagged, h.counts());
+    h.state().polygonModeFront = h.state().polygonModeBack = PolygonMode::Point;
+    h.draw(Topology::Triangles, tri, &flags);
+    EXPECT_EQ(h.lit(), (std::set<std::pair<int, int>>{{5, 5}, {5, 50}}));
+    // A strip with the same flags draws all three edges.
+    h.state().polygonModeFront = h.state().polygonModeBack = PolygonMode::Line;
+    h.draw(Topology::TriangleStrip, tri, &flags);
+    const std::vector<int> strip = h.counts();
+    h.draw(Topology::Triangles, tri);
+    EXPECT_EQ(strip, h.counts());
 }
 
 }  // namespace
