@@ -56,3 +56,7 @@ add_subdirectory(gl)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/glu/CMakeLists.txt)
   add_subdirectory(glu)
 endif()
+# --- Texturing and pixel transfer (tests/texture/, issue #4): its own CMakeLists.txt.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/texture/CMakeLists.txt)
+  add_subdirectory(texture)
+endif()
