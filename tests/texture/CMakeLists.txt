@@ -5,3 +5,18 @@
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 softgl_add_test(softgl_sampler_mesa_test SOURCES sampler_mesa_test.cpp
   LIBS softgl_shader softgl_math softgl_util PkgConfig::OSMESA)
+softgl_add_test(softgl_texture_api_test SOURCES texture_api_test.cpp sampler_test.cpp
+  LIBS softgl_gl softgl_raster softgl_shader softgl_math softgl_util)
+# glu_image_diff.c built against Mesa and against libsoftgl: identical text output.
+pkg_check_modules(GLU REQUIRED IMPORTED_TARGET glu)
+foreach(impl mesa softgl)
+  add_executable(glu_image_diff_${impl} glu_image_diff.c)
+  set_target_properties(glu_image_diff_${impl} PROPERTIES C_STANDARD 11)
+endforeach()
+target_link_libraries(glu_image_diff_mesa PRIVATE PkgConfig::OSMESA PkgConfig::GLU)
+target_link_libraries(glu_image_diff_softgl PRIVATE softgl_gl_shared)
+add_test(NAME glu_image_diff_matches_mesa
+  COMMAND bash -c "diff <('$<TARGET_FILE:glu_image_diff_mesa>') <('$<TARGET_FILE:glu_image_diff_softgl>')")
+set_tests_properties(glu_image_diff_matches_mesa PROPERTIES LABELS mesa
+  ENVIRONMENT_MODIFICATION
+  "LSAN_OPTIONS=string_append::suppressions=${PROJECT_SOURCE_DIR}/tests/mesa/lsan.supp")
