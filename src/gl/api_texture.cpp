@@ -33,17 +33,39 @@ bool outside(Context& c) {
     return false;
 }
 
-/// Unpacks a client image now (nullptr for a null pointer, an empty or oversized image or a
-/// bad format/type, whose errors the command reports when it executes).
+/// Unpacks a client image now (nullptr for a null pointer, an empty image or a bad
+/// format/type, whose errors the command reports when it executes). Callers validate the
+/// other arguments first: a rejected call must not read the client's memory.
 Image unpackNow(GLsizei width, GLsizei height, GLenum format, GLenum type, const void* pixels) {
     Context* c = sgl::gl::currentContext();
     if (!c || !pixels || width <= 0 || height <= 0) return nullptr;
-    constexpr int Limit = sgl::gl::MaxTextureSize + 2;
-    if (width > Limit || height > Limit) return nullptr;
     if (sgl::gl::checkFormatType(format, type, PixelUse::TexImage) != GL_NO_ERROR) return nullptr;
     auto img = std::make_shared<std::vector<vec4>>(size_t(width) * size_t(height));
     sgl::gl::unpackRGBA(c->pixelStore().unpack, width, height, format, type, pixels, img->data());
     return img;
+}
+
+/// glTexImage2D's image: unpacked only when the (state-independent) arguments are valid.
+Image unpackTexImage(GLenum target, GLint level, GLint internalFormat, GLsizei width,
+                     GLsizei height, GLint border, GLenum format, GLenum type, const void* pixels) {
+    Context* c = sgl::gl::currentContext();
+    if (!c || target == GL_PROXY_TEXTURE_2D ||
+        c->textures().checkTexImage2D(target, level, internalFormat, width, height, border))
+        return nullptr;
+    return unpackNow(width, height, format, type, pixels);
+}
+
+/// glTexSubImage2D's image: outside list compilation the region is checked against the
+/// bound texture first; while compiling, the level may not exist yet, so the w x h image the
+/// caller declared is read.
+Image unpackSubImage(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLsizei width,
+                     GLsizei height, GLenum format, GLenum type, const void* pixels) {
+    Context* c = sgl::gl::currentContext();
+    if (!c) return nullptr;
+    if (!c->compilingList() &&
+        c->textures().checkTexSubImage2D(target, level, xoffset, yoffset, width, height))
+        return nullptr;
+    return unpackNow(width, height, format, type, pixels);
 }
 
 /// Framebuffer pixels (x, y) .. (x + w, y + h) as RGBA; outside the buffer reads 0.
@@ -171,7 +193,8 @@ GLboolean GLAPIENTRY glAreTexturesResident(GLsizei n, const GLuint* textures,
 void GLAPIENTRY glTexImage2D(GLenum target, GLint level, GLint internalFormat, GLsizei width,
                              GLsizei height, GLint border, GLenum format, GLenum type,
                              const GLvoid* pixels) {
-    const Image img = unpackNow(width, height, format, type, pixels);
+    const Image img =
+        unpackTexImage(target, level, internalFormat, width, height, border, format, type, pixels);
     sgl::gl::command([=](Context& c) {
         if (!outside(c)) return;
         sgl::gl::TextureManager& t = c.textures();
@@ -188,7 +211,8 @@ void GLAPIENTRY glTexImage2D(GLenum target, GLint level, GLint internalFormat, G
 void GLAPIENTRY glTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset,
                                 GLsizei width, GLsizei height, GLenum format, GLenum type,
                                 const GLvoid* pixels) {
-    const Image img = unpackNow(width, height, format, type, pixels);
+    const Image img =
+        unpackSubImage(target, level, xoffset, yoffset, width, height, format, type, pixels);
     sgl::gl::command([=](Context& c) {
         if (!outside(c)) return;
         sgl::gl::TextureManager& t = c.textures();

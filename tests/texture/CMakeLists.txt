@@ -3,8 +3,15 @@
 # the sampler's hand-computed cases and the texture / pixel-store / glReadPixels C API through
 # softgl's OSMesa context (softgl_texture_api_test).
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-softgl_add_test(softgl_sampler_mesa_test SOURCES sampler_mesa_test.cpp
-  LIBS softgl_shader softgl_math softgl_util PkgConfig::OSMESA)
+# Registered by hand (not softgl_add_test) to give LSan the suppressions for leaks inside
+# libOSMesa/LLVM, as tests/mesa does.
+add_executable(softgl_sampler_mesa_test sampler_mesa_test.cpp)
+target_link_libraries(softgl_sampler_mesa_test PRIVATE softgl_shader softgl_math softgl_util
+  PkgConfig::OSMESA GTest::gtest GTest::gtest_main softgl_warnings)
+gtest_discover_tests(softgl_sampler_mesa_test DISCOVERY_TIMEOUT 60
+  PROPERTIES ENVIRONMENT_MODIFICATION
+             "LSAN_OPTIONS=string_append::suppressions=${PROJECT_SOURCE_DIR}/tests/mesa/lsan.supp"
+             LABELS mesa)
 softgl_add_test(softgl_texture_api_test SOURCES texture_api_test.cpp sampler_test.cpp
   LIBS softgl_gl softgl_raster softgl_shader softgl_math softgl_util)
 # glu_image_diff.c built against Mesa and against libsoftgl: identical text output.
