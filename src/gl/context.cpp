@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gl/fixed_function.h"
 #include "math/transform.h"
 #include "shader/builtin_programs.h"
 
@@ -24,30 +25,6 @@ bool MatrixStack::pop() {
 namespace {
 
 thread_local Context* tlsCurrent = nullptr;
-
-/// The fixed-function vertex stage of this first step: gl_Position = projection * modelview *
-/// position, the primary colour as varyings 0..3 (smooth or flat). TODO(#4): lighting, fog and
-/// texturing join here as more varyings and fragment terms.
-class FixedFunctionProgram final : public Program {
-  public:
-    mat4 clipFromObject;
-    bool flat = false;
-
-    VaryingLayout layout() const override {
-        VaryingLayout l;
-        l.count = 4;
-        l.set(0, 4, flat ? Interpolation::Flat : Interpolation::Smooth);
-        return l;
-    }
-    void vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const override {
-        out.gl_Position = clipFromObject * in.attrib[attrib::Position].fetch(index);
-        const vec4 c = in.attrib[attrib::Color].fetch(index);
-        for (int k = 0; k < 4; ++k) out.varyings[k] = c[k];
-    }
-    void fragment(FragmentQuad& quad) const override {
-        for (int i = 0; i < 4; ++i) quad.gl_FragColor[i] = quad.varying4(0, i);
-    }
-};
 
 std::optional<CompareFunc> toCompareFunc(GLenum f) {
     switch (f) {
@@ -150,7 +127,29 @@ double clamp01(double v) { return std::clamp(v, 0.0, 1.0); }
 Context* currentContext() { return tlsCurrent; }
 void setCurrentContext(Context* ctx) { tlsCurrent = ctx; }
 
-Context::Context() = default;
+Context::Context() {
+    // Capabilities softgl accepts but does not implement, with their initial values.
+    for (GLenum cap : {GL_DITHER})
+        inertCaps_[cap] = true;
+    for (GLenum cap : {GL_LINE_SMOOTH, GL_POINT_SMOOTH, GL_POLYGON_SMOOTH, GL_LINE_STIPPLE,
+                       GL_POLYGON_STIPPLE, GL_STENCIL_TEST, GL_COLOR_LOGIC_OP, GL_INDEX_LOGIC_OP,
+                       GL_TEXTURE_1D, GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R,
+                       GL_TEXTURE_GEN_Q, GL_CLIP_PLANE0, GL_CLIP_PLANE1, GL_CLIP_PLANE2,
+                       GL_CLIP_PLANE3, GL_CLIP_PLANE4, GL_CLIP_PLANE5, GL_AUTO_NORMAL,
+                       GL_MAP1_VERTEX_3, GL_MAP1_VERTEX_4, GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4,
+                       GL_MAP1_COLOR_4, GL_MAP2_COLOR_4, GL_MAP1_NORMAL, GL_MAP2_NORMAL,
+                       GL_MAP1_TEXTURE_COORD_2, GL_MAP2_TEXTURE_COORD_2, GL_COLOR_SUM,
+                       GL_MULTISAMPLE, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_COVERAGE,
+                       GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_FOG_COORD_SRC})
+        inertCaps_[cap] = false;
+    inertCaps_.erase(GL_FOG_COORD_SRC);  // not a capability
+    for (GLenum h : {GL_PERSPECTIVE_CORRECTION_HINT, GL_POINT_SMOOTH_HINT, GL_LINE_SMOOTH_HINT,
+                     GL_POLYGON_SMOOTH_HINT, GL_FOG_HINT, GL_GENERATE_MIPMAP_HINT,
+                     GL_TEXTURE_COMPRESSION_HINT})
+        hints_[h] = GL_DONT_CARE;
+}
+
+Context::~Context() = default;
 
 void Context::bindFramebuffer(Framebuffer&& fb) {
     fb_.emplace(std::move(fb));
@@ -163,7 +162,6 @@ void Context::bindFramebuffer(Framebuffer&& fb) {
     }
 }
 
-void Context::recordCommand(ListCommand cmd) { listBeingCompiled_.push_back(std::move(cmd)); }
 
 void Context::setError(GLenum error) {
     if (error_ == GL_NO_ERROR) error_ = error;
@@ -231,53 +229,67 @@ void Context::scissor(GLint x, GLint y, GLsizei width, GLsizei height) {
 void Context::enable(GLenum cap, bool on) {
     if (!outside()) return;
     switch (cap) {
-        case GL_DEPTH_TEST:
-            state_.depthTest = on;
-            break;
-        case GL_CULL_FACE:
-            cullEnabled_ = on;
-            break;
-        case GL_BLEND:
-            state_.blend.enabled = on;
-            break;
-        case GL_SCISSOR_TEST:
-            state_.scissorTest = on;
-            break;
-        case GL_POLYGON_OFFSET_FILL:
-            state_.polygonOffset.fill = on;
-            break;
-        case GL_POLYGON_OFFSET_LINE:
-            state_.polygonOffset.line = on;
-            break;
-        case GL_POLYGON_OFFSET_POINT:
-            state_.polygonOffset.point = on;
-            break;
-        default:
-            setError(GL_INVALID_ENUM);  // TODO(#4): lighting, texture, fog, normalize
+        case GL_DEPTH_TEST: state_.depthTest = on; return;
+        case GL_CULL_FACE: cullEnabled_ = on; return;
+        case GL_BLEND: state_.blend.enabled = on; return;
+        case GL_SCISSOR_TEST: state_.scissorTest = on; return;
+        case GL_POLYGON_OFFSET_FILL: state_.polygonOffset.fill = on; return;
+        case GL_POLYGON_OFFSET_LINE: state_.polygonOffset.line = on; return;
+        case GL_POLYGON_OFFSET_POINT: state_.polygonOffset.point = on; return;
+        case GL_ALPHA_TEST: alphaTest_ = on; return;
+        case GL_LIGHTING: lighting_.enabled = on; return;
+        case GL_COLOR_MATERIAL:
+            lighting_.colorMaterial = on;
+            trackColorMaterial();
+            return;
+        case GL_NORMALIZE: lighting_.normalize = on; return;
+        case GL_RESCALE_NORMAL: lighting_.rescaleNormal = on; return;
+        case GL_FOG: fog_.enabled = on; return;
+        case GL_TEXTURE_2D: texture2D_ = on; return;
+        default: break;
     }
+    if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + MaxLights) {
+        lighting_.lights[cap - GL_LIGHT0].enabled = on;
+        return;
+    }
+    auto it = inertCaps_.find(cap);
+    if (it == inertCaps_.end()) return setError(GL_INVALID_ENUM);
+    it->second = on;
 }
 
 bool Context::isEnabled(GLenum cap) {
     if (!outside()) return false;
     switch (cap) {
-        case GL_DEPTH_TEST:
-            return state_.depthTest;
-        case GL_CULL_FACE:
-            return cullEnabled_;
-        case GL_BLEND:
-            return state_.blend.enabled;
-        case GL_SCISSOR_TEST:
-            return state_.scissorTest;
-        case GL_POLYGON_OFFSET_FILL:
-            return state_.polygonOffset.fill;
-        case GL_POLYGON_OFFSET_LINE:
-            return state_.polygonOffset.line;
-        case GL_POLYGON_OFFSET_POINT:
-            return state_.polygonOffset.point;
-        default:
-            setError(GL_INVALID_ENUM);
-            return false;
+        case GL_DEPTH_TEST: return state_.depthTest;
+        case GL_CULL_FACE: return cullEnabled_;
+        case GL_BLEND: return state_.blend.enabled;
+        case GL_SCISSOR_TEST: return state_.scissorTest;
+        case GL_POLYGON_OFFSET_FILL: return state_.polygonOffset.fill;
+        case GL_POLYGON_OFFSET_LINE: return state_.polygonOffset.line;
+        case GL_POLYGON_OFFSET_POINT: return state_.polygonOffset.point;
+        case GL_ALPHA_TEST: return alphaTest_;
+        case GL_LIGHTING: return lighting_.enabled;
+        case GL_COLOR_MATERIAL: return lighting_.colorMaterial;
+        case GL_NORMALIZE: return lighting_.normalize;
+        case GL_RESCALE_NORMAL: return lighting_.rescaleNormal;
+        case GL_FOG: return fog_.enabled;
+        case GL_TEXTURE_2D: return texture2D_;
+        // Client state (GL 1.5 §2.8) is queried with glIsEnabled too.
+        case GL_VERTEX_ARRAY: return arrays_.vertex.enabled;
+        case GL_NORMAL_ARRAY: return arrays_.normal.enabled;
+        case GL_COLOR_ARRAY: return arrays_.color.enabled;
+        case GL_TEXTURE_COORD_ARRAY: return arrays_.texCoord.enabled;
+        case GL_EDGE_FLAG_ARRAY: return arrays_.edgeFlag.enabled;
+        default: break;
     }
+    if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + MaxLights)
+        return lighting_.lights[cap - GL_LIGHT0].enabled;
+    auto it = inertCaps_.find(cap);
+    if (it == inertCaps_.end()) {
+        setError(GL_INVALID_ENUM);
+        return false;
+    }
+    return it->second;
 }
 
 void Context::depthFunc(GLenum func) {
@@ -301,15 +313,41 @@ void Context::colorMask(bool r, bool g, bool b, bool a) {
     state_.colorWrite[3] = a;
 }
 
-void Context::blendFunc(GLenum src, GLenum dst) {
+void Context::blendFunc(GLenum src, GLenum dst) { blendFuncSeparate(src, dst, src, dst); }
+
+void Context::blendFuncSeparate(GLenum srcRgb, GLenum dstRgb, GLenum srcAlpha, GLenum dstAlpha) {
     if (!outside()) return;
-    const auto s = toBlendFactor(src), d = toBlendFactor(dst);
+    const auto sr = toBlendFactor(srcRgb), dr = toBlendFactor(dstRgb);
+    const auto sa = toBlendFactor(srcAlpha), da = toBlendFactor(dstAlpha);
     // GL 1.5 §4.1.8: SRC_ALPHA_SATURATE is a source factor only.
-    if (!s || !d || dst == GL_SRC_ALPHA_SATURATE) return setError(GL_INVALID_ENUM);
-    blendSrc_ = src;
-    blendDst_ = dst;
-    state_.blend.srcRgb = state_.blend.srcAlpha = *s;
-    state_.blend.dstRgb = state_.blend.dstAlpha = *d;
+    if (!sr || !dr || !sa || !da || dstRgb == GL_SRC_ALPHA_SATURATE ||
+        dstAlpha == GL_SRC_ALPHA_SATURATE)
+        return setError(GL_INVALID_ENUM);
+    blendSrcRgb_ = srcRgb, blendDstRgb_ = dstRgb;
+    blendSrcAlpha_ = srcAlpha, blendDstAlpha_ = dstAlpha;
+    state_.blend.srcRgb = *sr, state_.blend.dstRgb = *dr;
+    state_.blend.srcAlpha = *sa, state_.blend.dstAlpha = *da;
+}
+
+void Context::blendColor(float r, float g, float b, float a) {
+    if (!outside()) return;
+    state_.blend.constant = clamp(vec4(r, g, b, a), 0.0f, 1.0f);
+}
+
+void Context::alphaFunc(GLenum func, float ref) {
+    if (!outside()) return;
+    if (!toCompareFunc(func)) return setError(GL_INVALID_ENUM);
+    alphaFunc_ = func;
+    alphaRef_ = std::clamp(ref, 0.0f, 1.0f);
+}
+
+void Context::hint(GLenum target, GLenum mode) {
+    if (!outside()) return;
+    if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE)
+        return setError(GL_INVALID_ENUM);
+    auto it = hints_.find(target);
+    if (it == hints_.end()) return setError(GL_INVALID_ENUM);
+    it->second = mode;  // hints change nothing in softgl: every path is exact
 }
 
 void Context::blendEquation(GLenum mode) {
@@ -456,21 +494,34 @@ void Context::begin(GLenum mode) {
     vertices_.clear();
 }
 
-void Context::end() {
-    if (!primitive_) return setError(GL_INVALID_OPERATION);
-    const GLenum mode = *primitive_;
-    primitive_.reset();
-    drawImmediate(mode);
-    vertices_.clear();
-}
-
 void Context::vertex(float x, float y, float z, float w) {
     // Outside glBegin/glEnd a vertex has no effect (GL 1.5 §2.6.3: undefined; we ignore it).
     if (!primitive_) return;
-    vertices_.push_back({{x, y, z, w}, color_});
+    vertices_.push_back({{x, y, z, w}, color_, normal_, edgeFlag_ ? 1.0f : 0.0f, texCoord_});
 }
 
-void Context::color(float r, float g, float b, float a) { color_ = {r, g, b, a}; }
+void Context::color(float r, float g, float b, float a) {
+    color_ = {r, g, b, a};
+    trackColorMaterial();
+}
+
+void Context::normal(float x, float y, float z) { normal_ = {x, y, z}; }
+
+void Context::texCoord(float s, float t, float r, float q) { texCoord_ = {s, t, r, q}; }
+
+void Context::edgeFlag(bool flag) { edgeFlag_ = flag; }
+
+void Context::rect(float x1, float y1, float x2, float y2) {
+    // GL 1.5 §2.10: exactly Begin(POLYGON) with the four corners counter-clockwise from
+    // (x1, y1) when x1 < x2 and y1 < y2, then End.
+    if (!outside()) return;
+    begin(GL_POLYGON);
+    vertex(x1, y1, 0, 1);
+    vertex(x2, y1, 0, 1);
+    vertex(x2, y2, 0, 1);
+    vertex(x1, y2, 0, 1);
+    end();
+}
 
 PipelineState Context::pipelineState() const {
     PipelineState s = state_;
@@ -479,243 +530,99 @@ PipelineState Context::pipelineState() const {
              : cullFace_ == GL_BACK  ? CullMode::Back
                                      : CullMode::FrontAndBack;
     s.frontFace = frontFace_ == GL_CW ? FrontFace::CW : FrontFace::CCW;
-    s.provokingVertex = ProvokingVertex::Last;  // flat colours are resolved in drawImmediate
+    s.provokingVertex = ProvokingVertex::Last;  // GL 1.5 table 2.2
     return s;
 }
 
-void Context::drawImmediate(GLenum mode) {
-    if (!fb_) return;
-    const std::vector<ImmediateVertex>& v = vertices_;
-    const size_t n = v.size();
-    // Step 1: decompose the GL primitive into independent points, lines or triangles,
-    // remembering each one's provoking vertex: GL 1.5 table 2.2 (flat shading) takes the
-    // last vertex of each primitive, except GL_POLYGON which takes the first.
-    // TODO(#4): polygon mode LINE must draw only the original edges of quads and polygons
-    // (GL edge flags), not the diagonals this decomposition adds.
-    std::vector<ImmediateVertex> out;
-    Topology topology = Topology::Triangles;
-    int perPrim = 3;
-    auto emit = [&](std::initializer_list<size_t> idx, size_t provoking) {
-        for (size_t i : idx) {
-            ImmediateVertex x = v[i];
-            if (shadeModel_ == GL_FLAT) x.color = v[provoking].color;
-            out.push_back(x);
-        }
-    };
+namespace {
+
+std::optional<Topology> toTopology(GLenum mode) {
     switch (mode) {
-        case GL_POINTS:
-            topology = Topology::Points, perPrim = 1;
-            for (size_t i = 0; i < n; ++i) emit({i}, i);
-            break;
-        case GL_LINES:
-            topology = Topology::Lines, perPrim = 2;
-            for (size_t i = 0; i + 1 < n; i += 2) emit({i, i + 1}, i + 1);
-            break;
-        case GL_LINE_STRIP:
-        case GL_LINE_LOOP:
-            topology = Topology::Lines, perPrim = 2;
-            for (size_t i = 0; i + 1 < n; ++i) emit({i, i + 1}, i + 1);
-            if (mode == GL_LINE_LOOP && n >= 2) emit({n - 1, 0}, 0);
-            break;
-        case GL_TRIANGLES:
-            for (size_t i = 0; i + 2 < n; i += 3) emit({i, i + 1, i + 2}, i + 2);
-            break;
-        case GL_TRIANGLE_STRIP:
-            // Odd triangles swap their first two vertices to keep the strip's orientation.
-            for (size_t i = 0; i + 2 < n; ++i) {
-                if (i % 2 == 0)
-                    emit({i, i + 1, i + 2}, i + 2);
-                else
-                    emit({i + 1, i, i + 2}, i + 2);
-            }
-            break;
-        case GL_TRIANGLE_FAN:
-            for (size_t i = 1; i + 1 < n; ++i) emit({0, i, i + 1}, i + 1);
-            break;
-        case GL_QUADS:
-            for (size_t i = 0; i + 3 < n; i += 4) {
-                emit({i, i + 1, i + 2}, i + 3);
-                emit({i, i + 2, i + 3}, i + 3);
-            }
-            break;
-        case GL_QUAD_STRIP:
-            // Quad k has the polygon order v(2k), v(2k+1), v(2k+3), v(2k+2) (GL 1.5 §2.6.1).
-            for (size_t i = 0; i + 3 < n; i += 2) {
-                emit({i, i + 1, i + 3}, i + 3);
-                emit({i, i + 3, i + 2}, i + 3);
-            }
-            break;
-        case GL_POLYGON:
-            for (size_t i = 1; i + 1 < n; ++i) emit({0, i, i + 1}, 0);
-            break;
-        default:
-            return;
+        case GL_POINTS: return Topology::Points;
+        case GL_LINES: return Topology::Lines;
+        case GL_LINE_STRIP: return Topology::LineStrip;
+        case GL_LINE_LOOP: return Topology::LineLoop;
+        case GL_TRIANGLES: return Topology::Triangles;
+        case GL_TRIANGLE_STRIP: return Topology::TriangleStrip;
+        case GL_TRIANGLE_FAN: return Topology::TriangleFan;
+        case GL_QUADS: return Topology::Quads;
+        case GL_QUAD_STRIP: return Topology::QuadStrip;
+        case GL_POLYGON: return Topology::Polygon;
+        default: return std::nullopt;
     }
-    if (out.empty()) return;
-    // Step 2: draw them with the fixed-function program.
-    VertexAttribs attribs;
-    attribs.vertexCount = uint32_t(out.size());
-    AttribArray& pos = attribs.attrib[attrib::Position];
-    pos.data = &out[0].position;
-    pos.size = 4;
-    pos.stride = int(sizeof(ImmediateVertex));
-    AttribArray& col = attribs.attrib[attrib::Color];
-    col.data = &out[0].color;
-    col.size = 4;
-    col.stride = int(sizeof(ImmediateVertex));
-    FixedFunctionProgram program;
-    program.clipFromObject = projection_.top() * modelview_.top();
-    program.flat = shadeModel_ == GL_FLAT;
-    DrawCall call;
-    call.topology = topology;
-    call.count = uint32_t(out.size() / size_t(perPrim)) * uint32_t(perPrim);
+}
+
+/// Points `a` at member `offset` of an array of ImmediateVertex.
+void immediateAttrib(AttribArray& a, const std::vector<ImmediateVertex>& v, size_t offset,
+                     int size) {
+    a.data = reinterpret_cast<const unsigned char*>(v.data()) + offset;
+    a.type = AttribType::Float;
+    a.size = size;
+    a.stride = int(sizeof(ImmediateVertex));
+}
+
+}  // namespace
+
+void Context::draw(GLenum mode, VertexAttribs& attribs, const DrawCall& callIn) {
+    if (!fb_) return;
+    const auto topology = toTopology(mode);
+    if (!topology) return;
+    DrawCall call = callIn;
+    call.topology = *topology;
+    FixedFunctionState f;
+    f.eyeFromObject = modelview_.top();
+    f.clipFromObject = projection_.top() * modelview_.top();
+    f.texFromObject = texture_.top();
+    f.flat = shadeModel_ == GL_FLAT;
+    f.lighting = lighting_;
+    if (texture2D_) {
+        if (const auto t = textures_.bound2D()) {
+            f.texturing = true;
+            f.texture = *t;
+            f.texEnv = textures_.env();
+        }
+    }
+    f.fog = fog_;
+    f.alphaTest = alphaTest_;
+    f.alphaFunc = toCompareFunc(alphaFunc_).value_or(CompareFunc::Always);
+    f.alphaRef = alphaRef_;
+    // Current values for attributes without arrays (GL 1.5 §2.8).
+    attribs.attrib[attrib::Color].constant = color_;
+    attribs.attrib[attrib::Normal].constant = vec4(normal_, 0.0f);
+    attribs.attrib[attrib::TexCoord].constant = texCoord_;
+    attribs.edgeFlag.constant = vec4(edgeFlag_ ? 1.0f : 0.0f, 0, 0, 1);
+    const FixedFunctionProgram program(f);
     // Inputs here are always valid, so the draw cannot fail; a failure would be a bug in gl/.
     (void)renderer_.draw(*fb_, pipelineState(), program, attribs, call);
 }
 
-// ---- Queries -----------------------------------------------------------------------------
-
-void Context::getFloatv(GLenum pname, GLfloat* out) {
+void Context::drawRecorded(GLenum mode, const std::vector<ImmediateVertex>& v,
+                           RecordedArrays has) {
     if (!outside()) return;
-    const PipelineState& s = state_;
-    switch (pname) {
-        case GL_VIEWPORT:
-            out[0] = float(s.viewport.x), out[1] = float(s.viewport.y);
-            out[2] = float(s.viewport.width), out[3] = float(s.viewport.height);
-            return;
-        case GL_DEPTH_RANGE:
-            out[0] = s.viewport.depthNear, out[1] = s.viewport.depthFar;
-            return;
-        case GL_MATRIX_MODE:
-            out[0] = float(matrixMode_);
-            return;
-        case GL_MODELVIEW_MATRIX:
-        case GL_PROJECTION_MATRIX:
-        case GL_TEXTURE_MATRIX: {
-            const GLenum mode = pname == GL_MODELVIEW_MATRIX    ? GL_MODELVIEW
-                                : pname == GL_PROJECTION_MATRIX ? GL_PROJECTION
-                                                                : GL_TEXTURE;
-            const float* m = stack(mode).top().data();
-            std::copy(m, m + 16, out);
-            return;
-        }
-        case GL_MODELVIEW_STACK_DEPTH:
-            out[0] = float(modelview_.depth());
-            return;
-        case GL_PROJECTION_STACK_DEPTH:
-            out[0] = float(projection_.depth());
-            return;
-        case GL_TEXTURE_STACK_DEPTH:
-            out[0] = float(texture_.depth());
-            return;
-        case GL_MAX_MODELVIEW_STACK_DEPTH:
-            out[0] = float(MaxModelviewStackDepth);
-            return;
-        case GL_MAX_PROJECTION_STACK_DEPTH:
-            out[0] = float(MaxProjectionStackDepth);
-            return;
-        case GL_DEPTH_BITS:
-            out[0] = fb_ ? float(depthBits(fb_->depthFormat())) : 0.0f;
-            return;
-        case GL_COLOR_CLEAR_VALUE:
-            for (int k = 0; k < 4; ++k) out[k] = clearColor_[k];
-            return;
-        case GL_CURRENT_COLOR:
-            for (int k = 0; k < 4; ++k) out[k] = color_[k];
-            return;
-        case GL_LINE_WIDTH:
-            out[0] = s.lineWidth;
-            return;
-        case GL_POINT_SIZE:
-            out[0] = s.pointSize;
-            return;
-        case GL_DEPTH_FUNC:
-            out[0] = float(depthFunc_);
-            return;
-        case GL_SHADE_MODEL:
-            out[0] = float(shadeModel_);
-            return;
-        default:
-            setError(GL_INVALID_ENUM);
-    }
+    if (v.empty()) return;
+    VertexAttribs attribs;
+    attribs.vertexCount = uint32_t(v.size());
+    immediateAttrib(attribs.attrib[attrib::Position], v, offsetof(ImmediateVertex, position), 4);
+    if (has.color)
+        immediateAttrib(attribs.attrib[attrib::Color], v, offsetof(ImmediateVertex, color), 4);
+    if (has.normal)
+        immediateAttrib(attribs.attrib[attrib::Normal], v, offsetof(ImmediateVertex, normal), 3);
+    if (has.texCoord)
+        immediateAttrib(attribs.attrib[attrib::TexCoord], v, offsetof(ImmediateVertex, texCoord),
+                        4);
+    if (has.edgeFlag) immediateAttrib(attribs.edgeFlag, v, offsetof(ImmediateVertex, edgeFlag), 1);
+    DrawCall call;
+    call.count = uint32_t(v.size());
+    draw(mode, attribs, call);
 }
 
-void Context::getIntegerv(GLenum pname, GLint* out) {
-    if (!outside()) return;
-    switch (pname) {
-        // Enum-valued and integer state, exact.
-        case GL_VIEWPORT:
-            out[0] = state_.viewport.x, out[1] = state_.viewport.y;
-            out[2] = state_.viewport.width, out[3] = state_.viewport.height;
-            return;
-        case GL_MATRIX_MODE:
-            out[0] = GLint(matrixMode_);
-            return;
-        case GL_DEPTH_FUNC:
-            out[0] = GLint(depthFunc_);
-            return;
-        case GL_SHADE_MODEL:
-            out[0] = GLint(shadeModel_);
-            return;
-        case GL_CULL_FACE_MODE:
-            out[0] = GLint(cullFace_);
-            return;
-        case GL_FRONT_FACE:
-            out[0] = GLint(frontFace_);
-            return;
-        case GL_DEPTH_BITS:
-            out[0] = fb_ ? depthBits(fb_->depthFormat()) : 0;
-            return;
-        case GL_MODELVIEW_STACK_DEPTH:
-            out[0] = modelview_.depth();
-            return;
-        case GL_PROJECTION_STACK_DEPTH:
-            out[0] = projection_.depth();
-            return;
-        case GL_TEXTURE_STACK_DEPTH:
-            out[0] = texture_.depth();
-            return;
-        case GL_MAX_MODELVIEW_STACK_DEPTH:
-            out[0] = MaxModelviewStackDepth;
-            return;
-        case GL_MAX_PROJECTION_STACK_DEPTH:
-            out[0] = MaxProjectionStackDepth;
-            return;
-        case GL_MODELVIEW_MATRIX:
-        case GL_PROJECTION_MATRIX:
-        case GL_TEXTURE_MATRIX: {
-            // GL 1.5 §6.1.2: float state read as integers is rounded to nearest.
-            GLfloat m[16];
-            getFloatv(pname, m);
-            for (int k = 0; k < 16; ++k) out[k] = GLint(std::lround(m[k]));
-            return;
-        }
-        default:
-            setError(GL_INVALID_ENUM);
-    }
-}
-
-const GLubyte* Context::getString(GLenum name) {
-    if (!outside()) return nullptr;
-    const char* s = nullptr;
-    switch (name) {
-        case GL_VENDOR:
-            s = "softgl";
-            break;
-        case GL_RENDERER:
-            s = "softgl software rasterizer";
-            break;
-        case GL_VERSION:
-            s = "1.5 softgl";
-            break;
-        case GL_EXTENSIONS:
-            s = "";
-            break;
-        default:
-            setError(GL_INVALID_ENUM);
-            return nullptr;
-    }
-    return reinterpret_cast<const GLubyte*>(s);
+void Context::end() {
+    if (!primitive_) return setError(GL_INVALID_OPERATION);
+    const GLenum mode = *primitive_;
+    primitive_.reset();
+    // Every vertex carries all current attributes, so all come from the vertex array.
+    drawRecorded(mode, vertices_, {true, true, true, true});
+    vertices_.clear();
 }
 
 }  // namespace sgl::gl

@@ -1,23 +1,33 @@
 // SPDX-License-Identifier: MIT
-// The GL 1.x state machine behind the C entry points (api.cpp): current vertex attributes,
-// matrix stacks, fixed-function state, the error flag and immediate mode (glBegin/glEnd).
-// Entry points fetch the current Context, and each method validates, records a GL error and
-// leaves state unchanged on bad input; nothing is thrown. Drawing goes through raster/, which
-// sees only PipelineState and a Program, never GL types. Lighting, textures, display lists and
-// buffer objects come later (TODO(#4)).
+// The GL 1.x state machine behind the C entry points (api*.cpp): current vertex attributes,
+// matrix stacks, fixed-function state, lighting, textures, display lists, client arrays and
+// buffer objects, the error flag and immediate mode (glBegin/glEnd). Entry points fetch the
+// current Context through gl/dispatch.h, and each method validates, records a GL error and
+// leaves state unchanged on bad input; nothing is thrown. Drawing goes through raster/,
+// which sees only PipelineState and a Program (gl/fixed_function.h), never GL types.
+//
+// One file per area implements the methods: context.cpp (core state, matrices, immediate
+// mode, the draw), lighting.cpp, display_list.cpp, vertex_arrays.cpp, queries.cpp, and the
+// texture helper classes in texture.cpp / pixel_transfer.cpp.
 #pragma once
 
 #include <GL/gl.h>
 
 #include <functional>
+#include <map>
+#include <memory>
 #include <optional>
+#include <unordered_map>
 #include <vector>
 
-#include "math/mat.h"
-#include "math/vec.h"
+#include "gl/lighting.h"
 #include "gl/pixel_transfer.h"
 #include "gl/texture.h"
+#include "gl/vertex_arrays.h"
+#include "math/mat.h"
+#include "math/vec.h"
 #include "raster/framebuffer.h"
+#include "raster/limits.h"
 #include "raster/pipeline.h"
 #include "raster/state.h"
 
@@ -43,23 +53,33 @@ class MatrixStack {
 constexpr int MaxModelviewStackDepth = 32;
 constexpr int MaxProjectionStackDepth = 4;
 constexpr int MaxTextureStackDepth = 4;
-/// Supported line width and point size ranges (pixels).
-constexpr float MaxLineWidth = 255.0f;
-constexpr float MaxPointSize = 255.0f;
+/// GL_MAX_LIST_NESTING (GL 1.5 minimum 64).
+constexpr int MaxListNesting = 64;
 
-/// A vertex of immediate mode after glVertex: object-space position and the current colour.
+/// A vertex of immediate mode (and of arrays compiled into display lists): its object
+/// position and the current attributes at glVertex. 16 floats, the layout the draw reads.
 struct ImmediateVertex {
     vec4 position;
     vec4 color;
+    vec3 normal;
+    float edgeFlag = 1.0f;
+    vec4 texCoord;
 };
 
 class Context;
 /// One command compiled into a display list: run with the executing context (gl/dispatch.h).
 using ListCommand = std::function<void(Context&)>;
 
+/// Which attributes a recorded vertex array carries; the others come from the current
+/// values when the list executes (GL 1.5 §2.8: DrawArrays compiles as ArrayElement calls).
+struct RecordedArrays {
+    bool color = false, normal = false, texCoord = false, edgeFlag = false;
+};
+
 class Context {
   public:
     Context();
+    ~Context();
 
     /// Binds the render target; the first binding sets viewport and scissor to its size, as a
     /// first MakeCurrent does. Replaces any earlier target.
@@ -71,6 +91,8 @@ class Context {
     void setError(GLenum error);
     /// glGetError: returns the pending error and clears it.
     GLenum getError();
+    /// True outside glBegin/glEnd; inside records INVALID_OPERATION and returns false.
+    bool outside();
 
     // Clearing. @see GL 1.5 §4.2.3
     void clear(GLbitfield mask);
@@ -89,7 +111,10 @@ class Context {
     void depthMask(bool write);
     void colorMask(bool r, bool g, bool b, bool a);
     void blendFunc(GLenum src, GLenum dst);
+    void blendFuncSeparate(GLenum srcRgb, GLenum dstRgb, GLenum srcAlpha, GLenum dstAlpha);
     void blendEquation(GLenum mode);
+    void blendColor(float r, float g, float b, float a);
+    void alphaFunc(GLenum func, float ref);
     void cullFace(GLenum mode);
     void frontFace(GLenum mode);
     void shadeModel(GLenum mode);
@@ -97,6 +122,7 @@ class Context {
     void pointSize(float size);
     void polygonMode(GLenum face, GLenum mode);
     void polygonOffset(float factor, float units);
+    void hint(GLenum target, GLenum mode);
 
     // Matrices. All take effect on the stack that glMatrixMode selects. @see GL 1.5 §2.11.2
     void matrixMode(GLenum mode);
@@ -111,24 +137,72 @@ class Context {
     void frustum(double l, double r, double b, double t, double n, double f);
     void ortho(double l, double r, double b, double t, double n, double f);
 
-    // Immediate mode. @see GL 1.5 §2.6
+    // Immediate mode and current attributes. @see GL 1.5 §2.6, §2.7
     void begin(GLenum mode);
     void end();
     void vertex(float x, float y, float z, float w);
     void color(float r, float g, float b, float a);
+    void normal(float x, float y, float z);
+    void texCoord(float s, float t, float r, float q);
+    void edgeFlag(bool flag);
+    void rect(float x1, float y1, float x2, float y2);
+
+    // Lighting and fog (lighting.cpp). `count` is how many values `params` holds (1 for the
+    // scalar forms, which take only scalar parameters). @see GL 1.5 §2.14, §3.10
+    void light(GLenum light, GLenum pname, const float* params, int count);
+    void material(GLenum face, GLenum pname, const float* params, int count);
+    void lightModel(GLenum pname, const float* params, int count);
+    void colorMaterial(GLenum face, GLenum mode);
+    void fog(GLenum pname, const float* params, int count);
+    bool getLight(GLenum light, GLenum pname, float* out);
+    bool getMaterial(GLenum face, GLenum pname, float* out);
+
+    // Display lists (display_list.cpp). @see GL 1.5 §5.4
+    bool compilingList() const { return compiling_ != 0; }
+    bool executingWhileCompiling() const { return compileAndExecute_; }
+    void recordCommand(ListCommand cmd);
+    GLuint genLists(GLsizei range);
+    void newList(GLuint list, GLenum mode);
+    void endList();
+    void callList(GLuint list);
+    void callLists(GLsizei n, GLenum type, const void* lists);
+    void deleteLists(GLuint list, GLsizei range);
+    bool isList(GLuint list);
+    void listBase(GLuint base);
+
+    // Client arrays and buffer objects (vertex_arrays.cpp). @see GL 1.5 §2.8, §2.9
+    void arrayPointer(GLenum array, GLint size, GLenum type, GLsizei stride, const void* ptr);
+    void clientState(GLenum array, bool on);
+    void interleavedArrays(GLenum format, GLsizei stride, const void* pointer);
+    void arrayElement(GLint i);
+    void drawArrays(GLenum mode, GLint first, GLsizei count);
+    void drawElements(GLenum mode, GLsizei count, GLenum type, const void* indices);
+    void drawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
+                           const void* indices);
+    /// Draws vertices recorded in a display list (arrays dereferenced at compile time).
+    void drawRecorded(GLenum mode, const std::vector<ImmediateVertex>& v, RecordedArrays has);
+    void genBuffers(GLsizei n, GLuint* names);
+    void deleteBuffers(GLsizei n, const GLuint* names);
+    bool isBuffer(GLuint name);
+    void bindBuffer(GLenum target, GLuint name);
+    void bufferData(GLenum target, GLsizeiptr size, const void* data, GLenum usage);
+    void bufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const void* data);
+    void getBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, void* data);
+    void* mapBuffer(GLenum target, GLenum access);
+    bool unmapBuffer(GLenum target);
+    void getBufferParameteriv(GLenum target, GLenum pname, GLint* out);
+    void getBufferPointerv(GLenum target, GLenum pname, void** out);
+    void getPointerv(GLenum pname, void** out);
 
     void flush() {}
     void finish() {}
 
-    // Queries. @see GL 1.5 §6.1
-    void getFloatv(GLenum pname, GLfloat* out);
+    // Queries (queries.cpp). @see GL 1.5 §6.1
+    void getBooleanv(GLenum pname, GLboolean* out);
     void getIntegerv(GLenum pname, GLint* out);
+    void getFloatv(GLenum pname, GLfloat* out);
+    void getDoublev(GLenum pname, GLdouble* out);
     const GLubyte* getString(GLenum name);
-
-    // Display lists (gl/display_list.cpp). @see GL 1.5 §5.4
-    bool compilingList() const { return compiling_ != 0; }
-    bool executingWhileCompiling() const { return compileAndExecute_; }
-    void recordCommand(ListCommand cmd);
 
     // Texture and pixel-transfer state (gl/texture.*, gl/pixel_transfer.*).
     TextureManager& textures() { return textures_; }
@@ -141,15 +215,31 @@ class Context {
     const MatrixStack& stack(GLenum mode) const;
     bool insideBeginEnd() const { return primitive_.has_value(); }
     const vec4& currentColor() const { return color_; }
+    const LightingState& lighting() const { return lighting_; }
     /// The fixed-function state of raster/ that the current GL state gives.
     PipelineState pipelineState() const;
 
   private:
-    /// True outside glBegin/glEnd; inside records INVALID_OPERATION and returns false.
-    bool outside();
+    /// A value of glGet: up to 16 numbers and how GL converts them (GL 1.5 §6.1.2).
+    struct StateValue;
+    std::optional<StateValue> queryState(GLenum pname);
+
     MatrixStack& currentStack();
-    /// Draws the vertices collected since glBegin as primitive `mode`.
-    void drawImmediate(GLenum mode);
+    void trackColorMaterial();
+    /// Draws `call` over `attribs` (attributes at the builtin locations) with the
+    /// fixed-function program of the current state.
+    void draw(GLenum mode, VertexAttribs& attribs, const DrawCall& call);
+    /// Fills `attribs` from the enabled client arrays; false when nothing can be drawn (no
+    /// vertex array, unless !requireVertex, or a mapped source buffer). `vertexCount` bounds
+    /// the indices the draw may use; buffer-backed arrays lower it to what their store holds.
+    bool arraysAttribs(VertexAttribs& attribs, uint32_t vertexCount, bool requireVertex = true);
+    /// Attributes read from arrays for vertex i (ArrayElement), into an ImmediateVertex.
+    ImmediateVertex fetchArrayElement(uint32_t i, RecordedArrays& has);
+    /// Checks mode/count/type of an array draw; sets the error and returns false when bad.
+    bool checkArrayDraw(GLenum mode, GLsizei count);
+    const void* resolvePointer(const ClientArray& a) const;
+    BufferObject* boundBuffer(GLenum target);
+    void executeList(GLuint list);
 
     std::optional<Framebuffer> fb_;
     Renderer renderer_;
@@ -159,6 +249,7 @@ class Context {
     vec4 color_{1, 1, 1, 1};
     vec3 normal_{0, 0, 1};
     vec4 texCoord_{0, 0, 0, 1};
+    bool edgeFlag_ = true;
 
     GLenum matrixMode_ = GL_MODELVIEW;
     MatrixStack modelview_{MaxModelviewStackDepth};
@@ -175,17 +266,39 @@ class Context {
     GLenum cullFace_ = GL_BACK;
     GLenum frontFace_ = GL_CCW;
     GLenum depthFunc_ = GL_LESS;
-    GLenum blendSrc_ = GL_ONE, blendDst_ = GL_ZERO, blendEq_ = GL_FUNC_ADD;
+    GLenum blendSrcRgb_ = GL_ONE, blendDstRgb_ = GL_ZERO;
+    GLenum blendSrcAlpha_ = GL_ONE, blendDstAlpha_ = GL_ZERO;
+    GLenum blendEq_ = GL_FUNC_ADD;
     GLenum polygonModeFront_ = GL_FILL, polygonModeBack_ = GL_FILL;
     GLenum shadeModel_ = GL_SMOOTH;
+    bool alphaTest_ = false;
+    GLenum alphaFunc_ = GL_ALWAYS;
+    float alphaRef_ = 0.0f;
+    /// Capabilities GL defines that softgl accepts and reports but does not implement
+    /// (docs/GL.md lists them), e.g. GL_DITHER (on by default, a no-op for RGBA8).
+    std::map<GLenum, bool> inertCaps_;
+    std::map<GLenum, GLenum> hints_;
+
+    LightingState lighting_;
+    FogState fog_;
 
     TextureManager textures_;
     PixelStore pixelStore_;
     bool texture2D_ = false;  ///< glEnable(GL_TEXTURE_2D)
 
+    // Display lists.
     GLuint compiling_ = 0;  ///< the list being compiled by glNewList, 0 when none
     bool compileAndExecute_ = false;
     std::vector<ListCommand> listBeingCompiled_;
+    std::unordered_map<GLuint, std::shared_ptr<const std::vector<ListCommand>>> lists_;
+    GLuint listBase_ = 0;
+    int listDepth_ = 0;  ///< glCallList nesting while executing
+
+    // Client arrays and buffer objects.
+    ClientArrays arrays_;
+    std::unordered_map<GLuint, BufferObject> buffers_;
+    GLuint nextBuffer_ = 1;
+    GLuint arrayBuffer_ = 0, elementArrayBuffer_ = 0;
 
     std::optional<GLenum> primitive_;  ///< set between glBegin and glEnd
     std::vector<ImmediateVertex> vertices_;

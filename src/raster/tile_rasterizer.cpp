@@ -199,12 +199,14 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
     iLo = std::max<int64_t>(iLo, rMajLo);
     iHi = std::min<int64_t>(iHi, rMajHi);
 
-    const double len2 = double(dx) * double(dx) + double(dy) * double(dy);
     auto param = [&](int px, int py, double (&lin)[2], double (&per)[2], double& z, double& q) {
-        // GL 4.6 (14.2): t = ((p_r - p_a) . (p_b - p_a)) / |p_b - p_a|^2 at the centre.
-        const double X = double(px * S + Half - l.x[0]), Y = double(py * S + Half - l.y[0]);
-        double tt = (X * double(dx) + Y * double(dy)) / len2;
-        tt = std::clamp(tt, 0.0, 1.0);
+        // The line parameter t of the pixel centre along the major axis, (c - m0) / dm,
+        // unclamped. GL 4.6 (14.2) projects the centre onto the segment instead; the two
+        // agree on the line and differ off it (by up to width/2 times the slope), and this
+        // is what llvmpipe does (measured: tests/gl programs prim_lines, exact), so softgl's
+        // lines match Mesa's images. Past the ends t extrapolates, as llvmpipe's plane does.
+        const double c = xMajor ? double(px * S + Half - l.x[0]) : double(py * S + Half - l.y[0]);
+        const double tt = c / double(dm);
         lin[0] = 1.0 - tt;
         lin[1] = tt;
         const double p0 = lin[0] * double(l.invW[0]), p1 = lin[1] * double(l.invW[1]);

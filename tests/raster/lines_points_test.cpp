@@ -319,7 +319,9 @@ TEST(ClassicPolygons, FillLineAndPointModes) {
         // A quad strip draws each quad's corners, so inner vertices are shared by two quads.
         const auto pts = h.lit(&twice);
         EXPECT_EQ(pts.size(), c.vertices);
-        if (c.topology != Topology::QuadStrip) EXPECT_FALSE(twice);
+        if (c.topology != Topology::QuadStrip) {
+            EXPECT_FALSE(twice);
+        }
     }
 }
 

@@ -1,0 +1,164 @@
+// SPDX-License-Identifier: MIT
+#include "gl/fixed_function.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "shader/builtin_programs.h"
+
+namespace sgl::gl {
+
+namespace {
+
+bool compare(CompareFunc f, float a, float b) {
+    switch (f) {
+        case CompareFunc::Never: return false;
+        case CompareFunc::Less: return a < b;
+        case CompareFunc::Equal: return a == b;
+        case CompareFunc::LessEqual: return a <= b;
+        case CompareFunc::Greater: return a > b;
+        case CompareFunc::NotEqual: return a != b;
+        case CompareFunc::GreaterEqual: return a >= b;
+        case CompareFunc::Always: return true;
+    }
+    return true;
+}
+
+/// GL 1.5 §3.10 equations (3.24)-(3.26): the fog factor for eye distance c, clamped.
+float fogFactor(const FogState& f, float c) {
+    float v = 1.0f;
+    switch (f.mode) {
+        case GL_LINEAR: v = f.end != f.start ? (f.end - c) / (f.end - f.start) : 1.0f; break;
+        case GL_EXP: v = std::exp(-f.density * c); break;
+        case GL_EXP2: v = std::exp(-(f.density * c) * (f.density * c)); break;
+        default: break;
+    }
+    return std::clamp(v, 0.0f, 1.0f);
+}
+
+void store(VertexOut& out, int slot, const float* v, int n) {
+    for (int k = 0; k < n; ++k) out.varyings[slot + k] = v[k];
+}
+
+}  // namespace
+
+FixedFunctionProgram::FixedFunctionProgram(const FixedFunctionState& s) : s_(s) {
+    const mat3 mv3 = toMat3(s_.eyeFromObject);
+    normalFromObject_ = normalMatrix(s_.eyeFromObject).value_or(mv3);
+    // GL 1.5 §2.11.3: RESCALE_NORMAL multiplies by f = 1 / |(m31, m32, m33)|, the third row
+    // of inverse(mat3(modelview)), which is the third column of the normal matrix (its
+    // transpose). NORMALIZE, when also enabled, makes the scale moot.
+    if (s_.lighting.enabled && s_.lighting.rescaleNormal && !s_.lighting.normalize) {
+        const float len = length(normalFromObject_[2]);
+        rescale_ = len > 0.0f ? 1.0f / len : 1.0f;
+    }
+    const bool lit = s_.lighting.enabled;
+    twoSided_ = lit && s_.lighting.twoSide;
+    secondary_ = lit && s_.lighting.separateSpecular;
+    int n = 4;  // front (or only) primary colour in slots 0..3
+    auto take = [&](int count) {
+        const int slot = n;
+        n += count;
+        return slot;
+    };
+    if (secondary_) frontSecondary_ = take(3);
+    if (twoSided_) back_ = take(4);
+    if (twoSided_ && secondary_) backSecondary_ = take(3);
+    if (s_.texturing) texCoord_ = take(4);
+    if (s_.fog.enabled) fogCoord_ = take(1);
+    layout_.count = n;
+    // Colours follow glShadeModel; texture coordinates and fog are always smooth.
+    const Interpolation colors = s_.flat ? Interpolation::Flat : Interpolation::Smooth;
+    layout_.set(0, 4, colors);
+    if (frontSecondary_ >= 0) layout_.set(frontSecondary_, 3, colors);
+    if (back_ >= 0) layout_.set(back_, 4, colors);
+    if (backSecondary_ >= 0) layout_.set(backSecondary_, 3, colors);
+}
+
+void FixedFunctionProgram::vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const {
+    const vec4 p = in.attrib[attrib::Position].fetch(index);
+    out.gl_Position = s_.clipFromObject * p;
+    // §2.14.6: colours are clamped to [0, 1] whether or not lighting computed them.
+    const vec4 color = clamp(in.attrib[attrib::Color].fetch(index), 0.0f, 1.0f);
+    const bool needEye = s_.lighting.enabled || fogCoord_ >= 0;
+    const vec4 eye = needEye ? s_.eyeFromObject * p : vec4();
+    if (!s_.lighting.enabled) {
+        store(out, 0, &color.x, 4);
+    } else {
+        const LightingState& l = s_.lighting;
+        vec3 n = normalFromObject_ * vec3(in.attrib[attrib::Normal].fetch(index));
+        if (l.normalize) {
+            const float len = length(n);
+            if (len > 0.0f) n = n / len;
+        } else {
+            n = n * rescale_;
+        }
+        const vec3 e = eye.w != 0.0f ? eye.xyz() / eye.w : eye.xyz();
+        Material front = l.front;
+        const GLenum cmFace = l.colorMaterialFace;
+        if (l.colorMaterial && cmFace != GL_BACK)
+            applyColorMaterial(l.colorMaterialMode, color, front);
+        const LitColor f = evaluateLighting(l, front, e, n);
+        store(out, 0, &f.primary.x, 4);
+        if (frontSecondary_ >= 0) store(out, frontSecondary_, &f.secondary.x, 3);
+        if (twoSided_) {
+            Material back = l.back;
+            if (l.colorMaterial && cmFace != GL_FRONT)
+                applyColorMaterial(l.colorMaterialMode, color, back);
+            const LitColor b = evaluateLighting(l, back, e, -n);
+            store(out, back_, &b.primary.x, 4);
+            if (backSecondary_ >= 0) store(out, backSecondary_, &b.secondary.x, 3);
+        }
+    }
+    if (texCoord_ >= 0) {
+        const vec4 t = s_.texFromObject * in.attrib[attrib::TexCoord].fetch(index);
+        store(out, texCoord_, &t.x, 4);
+    }
+    // The fog coordinate is the eye-plane distance |z_e| (GL 1.5 §3.10 allows it in place of
+    // the Euclidean distance, and it is what Mesa uses by default).
+    if (fogCoord_ >= 0) out.varyings[fogCoord_] = std::abs(eye.z);
+}
+
+void FixedFunctionProgram::fragment(FragmentQuad& quad) const {
+    vec4 c[4];
+    for (int i = 0; i < 4; ++i) {
+        const bool back = twoSided_ && !quad.gl_FrontFacing;
+        c[i] = quad.varying4(back ? back_ : 0, i);
+    }
+    if (texCoord_ >= 0) {
+        // Projective texture coordinates: (s/q, t/q), per lane (helper lanes included, so the
+        // level of detail sees the quad's derivatives).
+        float s[4], t[4];
+        for (int i = 0; i < 4; ++i) {
+            const float q = quad.varying(texCoord_ + 3, i);
+            const float inv = q != 0.0f ? 1.0f / q : 0.0f;
+            s[i] = quad.varying(texCoord_, i) * inv;
+            t[i] = quad.varying(texCoord_ + 1, i) * inv;
+        }
+        vec4 texel[4];
+        s_.texture.image->sampleQuad(s_.texture.sampler, s, t, texel);
+        for (int i = 0; i < 4; ++i)
+            c[i] = applyTexEnv(s_.texEnv, s_.texture.baseFormat, c[i], texel[i]);
+    }
+    if (secondary_) {  // §3.9: the colour sum after texturing
+        for (int i = 0; i < 4; ++i) {
+            const int slot = twoSided_ && !quad.gl_FrontFacing ? backSecondary_ : frontSecondary_;
+            const vec3 sum = min(c[i].xyz() + quad.varying3(slot, i), vec3(1.0f));
+            c[i] = vec4(sum, c[i].w);
+        }
+    }
+    if (fogCoord_ >= 0) {
+        for (int i = 0; i < 4; ++i) {
+            const float f = fogFactor(s_.fog, quad.varying(fogCoord_, i));
+            c[i] = vec4(mix(s_.fog.color.xyz(), c[i].xyz(), f), c[i].w);
+        }
+    }
+    for (int i = 0; i < 4; ++i) {
+        quad.gl_FragColor[i] = c[i];
+        // §4.1.4: the alpha test compares the final alpha, clamped, with the clamped reference.
+        if (s_.alphaTest && !compare(s_.alphaFunc, std::clamp(c[i].w, 0.0f, 1.0f), s_.alphaRef))
+            quad.discard(i);
+    }
+}
+
+}  // namespace sgl::gl
