@@ -81,12 +81,17 @@ int rasterizeTriangle(const FragmentContext& ctx, const TriangleSetup& t, const 
             float linear[3][4], persp[3][4];
             double depth[4];
             for (int i = 0; i < 4; ++i) {
-                double l[3], z = 0.0, q = 0.0;
+                double l[3], q = 0.0;
                 for (int k = 0; k < 3; ++k) {
                     l[k] = double(e[k][i]) * t.invArea2;
-                    z += l[k] * t.z[k];
                     q += l[k] * double(t.invW[k]);
                 }
+                // Depth relative to vertex 0: the weights of vertices 1 and 2 times the
+                // differences, so a plane of constant depth gives that depth exactly (the
+                // three weights need not sum to exactly 1 in double, and a constant z at a
+                // quantisation tie, like 0.5 at 24 bits, would otherwise round both ways).
+                const double z =
+                    t.z[0] + l[1] * (t.z[1] - t.z[0]) + l[2] * (t.z[2] - t.z[0]);
                 for (int k = 0; k < 3; ++k) {
                     linear[k][i] = float(l[k]);
                     persp[k][i] = float(l[k] * double(t.invW[k]) / q);
@@ -213,7 +218,7 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
         q = p0 + p1;
         per[0] = p0 / q;
         per[1] = p1 / q;
-        z = lin[0] * l.z[0] + lin[1] * l.z[1] + l.depthOffset;
+        z = l.z[0] + lin[1] * (l.z[1] - l.z[0]) + l.depthOffset;  // exact for constant z
     };
 
     int written = 0;

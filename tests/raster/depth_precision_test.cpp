@@ -227,6 +227,52 @@ LineOutcome linesOverFace(DepthFormat format, const Projection& p, bool offsetFa
     return out;
 }
 
+// A primitive of constant window depth gets that depth at every pixel, even at a rounding
+// tie: z = 0.5 is 8388607.5 steps at 24 bits, and a depth summed as w0 z0 + w1 z1 + w2 z2
+// with weights that miss 1 by an ulp would round some pixels down and others up (found by the
+// GL differential suite: GL_EQUAL against another z = 0.5 primitive then fails at random).
+TEST(DepthPrecision, ConstantDepthIsExactAtEveryPixel) {
+    constexpr int N = 64;
+    const Viewport vp{0, 0, N, N};
+    Renderer r;
+    ClipSpaceProgram prog;
+    for (DepthFormat f : {DepthFormat::D16, DepthFormat::D24S8, DepthFormat::D32F}) {
+        Framebuffer fb = std::move(Framebuffer::create(N, N, f).value());
+        PipelineState st = harness::fullViewport(fb);
+        st.depthTest = true;
+        st.depthFunc = CompareFunc::Always;
+        for (double z : {0.5, 0.25, 1.0 / 3.0}) {
+            std::vector<vec4> pos;
+            // Irregular triangles so that the barycentric weights are not simple fractions.
+            for (const auto& [x, y] : {std::pair{0.3, 1.7}, {63.1, 5.9}, {21.4, 62.2}, {63.1, 5.9},
+                                       {60.8, 63.3}, {21.4, 62.2}})
+                pos.push_back(harness::ndcFromWindow(vp, x, y, z));
+            fb.clearDepth(1.0);
+            DrawCall dc;
+            dc.count = 6;
+            ASSERT_TRUE(r.draw(fb, st, prog, harness::makeAttribs(pos), dc).ok());
+            // The key of the depth the vertices carry (ndcFromWindow's float rounding included).
+            const uint32_t key = fb.depthKey(32, 32);
+            int drawn = 0;
+            for (int y = 0; y < N; ++y)
+                for (int x = 0; x < N; ++x) {
+                    const uint32_t k = fb.depthKey(x, y);
+                    if (k == depthToKey(f, 1.0)) continue;  // not covered
+                    ++drawn;
+                    ASSERT_EQ(k, key) << "bits " << depthBits(f) << " z " << z << " at " << x << ","
+                                      << y;
+                }
+            EXPECT_GT(drawn, 2500);
+            // Fixed point: the nearest step (a float z off by an ulp cannot move it, except at
+            // the tie itself, which depthKeyMatches allows either way). D32F stores the float
+            // the viewport transform gives, an ulp or two from z.
+            if (f != DepthFormat::D32F) {
+                EXPECT_TRUE(ref::depthKeyMatches(f, key, z)) << "bits " << depthBits(f) << " z " << z;
+            }
+        }
+    }
+}
+
 TEST(DepthPrecision, PolygonOffsetIsFactorTimesSlopePlusUnitsSteps) {
     // GL 4.6 §14.6.5: o = factor * max(|dz/dx|, |dz/dy|) + units * r, with r one step of a
     // fixed-point format and 2^(e - 23) for float (e the exponent of the largest z).
