@@ -473,3 +473,23 @@ void GLAPIENTRY glGetBufferPointerv(GLenum target, GLenum pname, void** params) 
 }
 
 }  // extern "C"
+
+// ---- Attribute stacks (GL 1.5 §6.1.14) -----------------------------------------------------
+
+extern "C" {
+
+void GLAPIENTRY glPushAttrib(GLbitfield mask) {
+    command([=](Context& c) { c.pushAttrib(mask); });
+}
+void GLAPIENTRY glPopAttrib(void) {
+    command([](Context& c) { c.popAttrib(); });
+}
+// The client stack is client state: never compiled into display lists (§5.4).
+void GLAPIENTRY glPushClientAttrib(GLbitfield mask) {
+    immediate([=](Context& c) { c.pushClientAttrib(mask); });
+}
+void GLAPIENTRY glPopClientAttrib(void) {
+    immediate([](Context& c) { c.popClientAttrib(); });
+}
+
+}  // extern "C"

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gl/attrib_stack.h"
 #include "gl/fixed_function.h"
 #include "math/transform.h"
 #include "shader/builtin_programs.h"

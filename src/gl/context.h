@@ -55,6 +55,8 @@ constexpr int MaxProjectionStackDepth = 4;
 constexpr int MaxTextureStackDepth = 4;
 /// GL_MAX_LIST_NESTING (GL 1.5 minimum 64).
 constexpr int MaxListNesting = 64;
+/// GL_MAX_ATTRIB_STACK_DEPTH and GL_MAX_CLIENT_ATTRIB_STACK_DEPTH (GL 1.5 minimums: 16).
+constexpr int MaxAttribStackDepth = 16;
 
 /// A vertex of immediate mode (and of arrays compiled into display lists): its object
 /// position and the current attributes at glVertex. 16 floats, the layout the draw reads.
@@ -194,6 +196,12 @@ class Context {
     void getBufferPointerv(GLenum target, GLenum pname, void** out);
     void getPointerv(GLenum pname, void** out);
 
+    // Attribute stacks (attrib_stack.cpp). @see GL 1.5 §6.1.14
+    void pushAttrib(GLbitfield mask);
+    void popAttrib();
+    void pushClientAttrib(GLbitfield mask);
+    void popClientAttrib();
+
     void flush() {}
     void finish() {}
 
@@ -223,6 +231,9 @@ class Context {
     /// A value of glGet: up to 16 numbers and how GL converts them (GL 1.5 §6.1.2).
     struct StateValue;
     std::optional<StateValue> queryState(GLenum pname);
+    /// The server and client attribute groups glPushAttrib / glPushClientAttrib save.
+    struct AttribFrame;
+    struct ClientAttribFrame;
 
     MatrixStack& currentStack();
     void trackColorMaterial();
@@ -299,6 +310,9 @@ class Context {
     std::unordered_map<GLuint, BufferObject> buffers_;
     GLuint nextBuffer_ = 1;
     GLuint arrayBuffer_ = 0, elementArrayBuffer_ = 0;
+
+    std::vector<AttribFrame> attribStack_;
+    std::vector<ClientAttribFrame> clientAttribStack_;
 
     std::optional<GLenum> primitive_;  ///< set between glBegin and glEnd
     std::vector<ImmediateVertex> vertices_;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 
+#include "gl/attrib_stack.h"
 #include "gl/context.h"
 #include "raster/limits.h"
 
@@ -171,6 +172,11 @@ std::optional<Context::StateValue> Context::queryState(GLenum pname) {
         case GL_MAX_PROJECTION_STACK_DEPTH: return StateValue::integer(MaxProjectionStackDepth);
         case GL_MAX_TEXTURE_STACK_DEPTH: return StateValue::integer(MaxTextureStackDepth);
         case GL_MAX_LIST_NESTING: return StateValue::integer(MaxListNesting);
+        case GL_MAX_ATTRIB_STACK_DEPTH:
+        case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: return StateValue::integer(MaxAttribStackDepth);
+        case GL_ATTRIB_STACK_DEPTH: return StateValue::integer(double(attribStack_.size()));
+        case GL_CLIENT_ATTRIB_STACK_DEPTH:
+            return StateValue::integer(double(clientAttribStack_.size()));
         case GL_MAX_VIEWPORT_DIMS:
             return StateValue::of(K::Int, {double(MaxViewportDim), double(MaxViewportDim)});
         case GL_SUBPIXEL_BITS: return StateValue::integer(SubPixelBits);

@@ -2,6 +2,8 @@
 # --- (softgl_gl_test), and the differential suite below (softgl_gl_diff_test).
 softgl_add_test(softgl_gl_test SOURCES gl_api_test.cpp
   LIBS softgl_gl softgl_raster softgl_shader softgl_math softgl_util)
+softgl_add_test(softgl_gl_attrib_test SOURCES gl_attrib_test.cpp
+  LIBS softgl_gl softgl_raster softgl_shader softgl_math softgl_util)
 # --- GL differential suite (issue #4): every programs/NAME.c is linked with harness.c twice,
 # --- glprog_NAME_mesa (Mesa's libOSMesa + libGLU) and glprog_NAME_softgl (libsoftgl, which
 # --- provides GL, GLU and OSMesa); softgl_gl_diff_test compares their images as
