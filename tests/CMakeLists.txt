@@ -30,6 +30,7 @@ softgl_add_test(softgl_raster_test
           raster/lines_points_test.cpp
           raster/bad_input_test.cpp
           raster/state_test.cpp
+          raster/threads_test.cpp
   LIBS softgl_raster softgl_shader softgl_math softgl_util)
 target_include_directories(softgl_raster_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # --- end of raster oracle tests

@@ -2,6 +2,7 @@
 #include "raster/pipeline.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -334,26 +335,37 @@ void Renderer::flush(Batch& b, DrawStats& stats) {
             case CommandKind::Point: binner_.bin(c, points_[i].bounds); break;
         }
     }
-    // Rasterize tile by tile: each tile replays its commands in order.
-    for (int ty = 0; ty < binner_.tilesY(); ++ty) {
-        for (int tx = 0; tx < binner_.tilesX(); ++tx) {
-            const PixelRect rect = binner_.tileRect(tx, ty);
-            for (uint32_t c : binner_.tile(tx, ty)) {
-                const uint32_t i = commandIndex(c);
-                switch (commandKind(c)) {
-                    case CommandKind::Triangle:
-                        stats.fragments += uint64_t(rasterizeTriangle(b.frag, triangles_[i], rect));
-                        break;
-                    case CommandKind::Line:
-                        stats.fragments += uint64_t(rasterizeLine(b.frag, lines_[i], rect));
-                        break;
-                    case CommandKind::Point:
-                        stats.fragments += uint64_t(rasterizePoint(b.frag, points_[i], rect));
-                        break;
-                }
+    // Rasterize tile by tile: each tile replays its commands in submission order. Tiles never
+    // share pixels and the fragment stage only reads shared state, so the tiles run on the
+    // pool's threads in any order with the same result as one thread (issue #5); the
+    // fragment count is a sum, the same whatever the order.
+    const int tilesX = binner_.tilesX();
+    const uint32_t tiles = uint32_t(tilesX) * uint32_t(binner_.tilesY());
+    std::atomic<uint64_t> fragments{0};
+    ThreadPool& pool = pool_ ? *pool_ : ThreadPool::shared();
+    pool.parallelFor(tiles, [&](uint32_t t) {
+        const int tx = int(t % uint32_t(tilesX)), ty = int(t / uint32_t(tilesX));
+        const std::vector<uint32_t>& commands = binner_.tile(tx, ty);
+        if (commands.empty()) return;
+        const PixelRect rect = binner_.tileRect(tx, ty);
+        uint64_t written = 0;
+        for (uint32_t c : commands) {
+            const uint32_t i = commandIndex(c);
+            switch (commandKind(c)) {
+                case CommandKind::Triangle:
+                    written += uint64_t(rasterizeTriangle(b.frag, triangles_[i], rect));
+                    break;
+                case CommandKind::Line:
+                    written += uint64_t(rasterizeLine(b.frag, lines_[i], rect));
+                    break;
+                case CommandKind::Point:
+                    written += uint64_t(rasterizePoint(b.frag, points_[i], rect));
+                    break;
             }
         }
-    }
+        fragments.fetch_add(written, std::memory_order_relaxed);
+    });
+    stats.fragments += fragments.load();
     binner_.clear();
     order_.clear();
     triangles_.clear();

@@ -16,6 +16,7 @@
 #include "shader/shader.h"
 #include "util/arena.h"
 #include "util/error.h"
+#include "util/thread_pool.h"
 
 namespace sgl {
 
@@ -47,6 +48,10 @@ public:
     Result<DrawStats> draw(Framebuffer& fb, const PipelineState& state, const Program& program,
                            const VertexAttribs& attribs, const DrawCall& call);
 
+    /// The threads that rasterize tiles: `pool`, or ThreadPool::shared() when null (the
+    /// default). Images are identical for every pool size.
+    void setThreadPool(ThreadPool* pool) { pool_ = pool; }
+
 private:
     struct Batch;
     void emitTriangle(const float* const (&v)[3], const float* provoking, uint8_t edges,
@@ -57,6 +62,7 @@ private:
                    DrawStats& stats);
     void flush(Batch& b, DrawStats& stats);
 
+    ThreadPool* pool_ = nullptr;
     ShadedVertices shaded_;
     std::vector<uint32_t> elements_;
     std::vector<AssembledPrimitive> primitives_;

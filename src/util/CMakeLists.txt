@@ -1,6 +1,7 @@
-add_library(softgl_util STATIC error.cpp string_printf.cpp image.cpp gif_writer.cpp)
+add_library(softgl_util STATIC error.cpp string_printf.cpp image.cpp gif_writer.cpp thread_pool.cpp)
+find_package(Threads REQUIRED)
 target_include_directories(softgl_util PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(softgl_util PUBLIC softgl_warnings softgl_opt PRIVATE PkgConfig::STB)
+target_link_libraries(softgl_util PUBLIC softgl_warnings softgl_opt Threads::Threads PRIVATE PkgConfig::STB)
 
 if(SOFTGL_BUILD_TESTS)
   # The GIF test decodes with stb_image, an independent decoder.

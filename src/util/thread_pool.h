@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: MIT
+// A small fixed-size thread pool for the rasterizer's per-tile work (issue #5). parallelFor
+// runs a job for every index of a range on the calling thread plus the workers and returns
+// when all are done. The same code path serves 1 and N threads: with one thread the caller
+// runs every index itself, in order. Jobs write disjoint data (tiles never share pixels), so
+// results do not depend on the thread count or on which thread ran which index.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <cstdint>
+#include <functional>
+#include <mutex>
+#include <thread>
+#include <vector>
+
+namespace sgl {
+
+class ThreadPool {
+  public:
+    /// `threads` in total, the caller included (at least 1; 1 starts no workers).
+    explicit ThreadPool(int threads);
+    ~ThreadPool();
+    ThreadPool(const ThreadPool&) = delete;
+    ThreadPool& operator=(const ThreadPool&) = delete;
+
+    int threads() const { return int(workers_.size()) + 1; }
+
+    /// Runs fn(i) once for each i in [0, n) and returns when all have finished. Safe to call
+    /// from several threads at once: a call that finds the pool busy runs its range alone.
+    void parallelFor(uint32_t n, const std::function<void(uint32_t)>& fn);
+
+    /// The process-wide pool: SOFTGL_THREADS threads when that environment variable holds a
+    /// positive number, else std::thread::hardware_concurrency() (at least 1).
+    static ThreadPool& shared();
+    /// The thread count shared() uses.
+    static int defaultThreads();
+
+  private:
+    void workerLoop();
+    void runJob();
+
+    std::vector<std::thread> workers_;
+    std::mutex busy_;  ///< held by the caller of parallelFor while the workers run its job
+    std::mutex m_;
+    std::condition_variable wake_, done_;
+    const std::function<void(uint32_t)>* job_ = nullptr;
+    uint32_t count_ = 0;
+    std::atomic<uint32_t> next_{0};
+    int running_ = 0;          ///< workers still inside the current job
+    uint64_t generation_ = 0;  ///< bumped per job so each worker joins each job once
+    bool stop_ = false;
+};
+
+}  // namespace sgl

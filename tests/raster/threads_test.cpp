@@ -1,0 +1,110 @@
+// SPDX-License-Identifier: MIT
+// Determinism across thread counts (issue #5): the same draws give bit-identical colour and
+// depth buffers and the same statistics with 1, 2, 3 and 8 rasterizer threads. The scene
+// has what could expose a race or an order dependence: overlapping blended triangles (order
+// matters), depth-tested interpenetrating triangles, wide lines and points crossing tile
+// borders, and primitives larger than many tiles.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "raster/pipeline.h"
+#include "reference_raster.h"
+
+namespace sgl {
+namespace {
+
+struct Rendered {
+    std::vector<uint8_t> color;
+    std::vector<uint32_t> depth;
+    DrawStats stats;
+};
+
+Rendered render(ThreadPool& pool) {
+    constexpr int W = 333, H = 257;  // not a multiple of the tile size
+    Framebuffer fb = std::move(Framebuffer::create(W, H, DepthFormat::D24S8).value());
+    fb.clearColor(vec4(0, 0, 0, 1));
+    fb.clearDepth(1.0);
+    Renderer r;
+    r.setThreadPool(&pool);
+    PipelineState st = harness::fullViewport(fb);
+    harness::ClipSpaceProgram prog;
+    prog.varyingCount = 4;
+    std::mt19937 rng(77);
+    std::uniform_real_distribution<float> u(-1.2f, 1.2f), c(0.0f, 1.0f);
+    Rendered out;
+    for (int pass = 0; pass < 4; ++pass) {
+        std::vector<vec4> pos, col;
+        for (int i = 0; i < 600; ++i) {
+            pos.push_back(vec4(u(rng), u(rng), u(rng) * 0.9f, 1.0f));
+            col.push_back(vec4(c(rng), c(rng), c(rng), c(rng)));
+        }
+        st.depthTest = pass % 2 == 0;
+        st.blend.enabled = pass >= 1;
+        st.blend.srcRgb = st.blend.srcAlpha = BlendFactor::SrcAlpha;
+        st.blend.dstRgb = st.blend.dstAlpha = BlendFactor::OneMinusSrcAlpha;
+        st.lineWidth = 3.0f;
+        st.pointSize = 5.0f;
+        DrawCall dc;
+        dc.topology = pass == 2 ? Topology::Lines : pass == 3 ? Topology::Points : Topology::Triangles;
+        dc.count = uint32_t(pos.size());
+        const Result<DrawStats> s = r.draw(fb, st, prog, harness::makeAttribs(pos, &col), dc);
+        EXPECT_TRUE(s.ok());
+        if (s.ok()) {
+            out.stats.primitives += s->primitives;
+            out.stats.fragments += s->fragments;
+            out.stats.culled += s->culled;
+            out.stats.clippedAway += s->clippedAway;
+        }
+    }
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const uint8_t* p = fb.color(x, y);
+            out.color.insert(out.color.end(), p, p + 4);
+            out.depth.push_back(fb.depthKey(x, y));
+        }
+    return out;
+}
+
+TEST(Threads, ImagesAreIdenticalForEveryThreadCount) {
+    ThreadPool one(1);
+    const Rendered ref = render(one);
+    EXPECT_GT(ref.stats.fragments, 100000u);
+    for (int threads : {2, 3, 8}) {
+        ThreadPool pool(threads);
+        ASSERT_EQ(pool.threads(), threads);
+        const Rendered r = render(pool);
+        EXPECT_EQ(r.color, ref.color) << threads << " threads";
+        EXPECT_EQ(r.depth, ref.depth) << threads << " threads";
+        EXPECT_EQ(r.stats.fragments, ref.stats.fragments) << threads << " threads";
+        EXPECT_EQ(r.stats.primitives, ref.stats.primitives);
+    }
+}
+
+TEST(Threads, ParallelForRunsEachIndexOnce) {
+    for (int threads : {1, 2, 5}) {
+        ThreadPool pool(threads);
+        std::vector<std::atomic<int>> hits(1000);
+        for (int round = 0; round < 20; ++round)
+            pool.parallelFor(1000, [&](uint32_t i) { hits[i].fetch_add(1); });
+        for (const auto& h : hits) EXPECT_EQ(h.load(), 20);
+        pool.parallelFor(0, [&](uint32_t) { ADD_FAILURE() << "no index in an empty range"; });
+    }
+}
+
+// Two threads sharing one pool at once: a caller that finds it busy runs its range alone.
+TEST(Threads, ConcurrentCallersShareAPool) {
+    ThreadPool pool(3);
+    std::atomic<uint64_t> sum{0};
+    auto work = [&] {
+        for (int k = 0; k < 50; ++k)
+            pool.parallelFor(200, [&](uint32_t i) { sum.fetch_add(i); });
+    };
+    std::thread a(work), b(work);
+    a.join();
+    b.join();
+    EXPECT_EQ(sum.load(), uint64_t(2 * 50) * (199 * 200 / 2));
+}
+
+}  // namespace
+}  // namespace sgl
