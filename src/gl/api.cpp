@@ -11,7 +11,9 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <limits>
 #include <vector>
@@ -69,6 +71,21 @@ std::array<float, 4> readParams(GLenum pname, const T* p, bool colorInts) {
     return v;
 }
 
+/// A glGetLight / glGetMaterial value read as an integer (GL 1.5 §6.1.3 with §6.1.2, and
+/// the glGetLight man page): colours (AMBIENT, DIFFUSE, SPECULAR, EMISSION) map [-1, 1]
+/// linearly onto the full integer range, 1.0 to the most positive; everything else
+/// (positions, directions, exponents, cutoffs, attenuations, shininess, colour indices)
+/// rounds to the nearest integer. Out-of-range values clamp; NaN reads 0.
+GLint lightValueAsInt(GLenum pname, float v) {
+    const bool color = pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR ||
+                       pname == GL_EMISSION;
+    double x = color ? (4294967295.0 * double(v) - 1.0) / 2.0 : double(v);
+    if (std::isnan(x)) return 0;
+    x = std::round(x);
+    return GLint(std::clamp(x, double(std::numeric_limits<GLint>::min()),
+                            double(std::numeric_limits<GLint>::max())));
+}
+
 }  // namespace
 
 extern "C" {
@@ -78,11 +95,16 @@ extern "C" {
 GLenum GLAPIENTRY glGetError(void) {
     return immediate([](Context& c) { return c.getError(); }, GLenum(GL_NO_ERROR));
 }
+// GL 1.5 §2.6.3: glFlush / glFinish between glBegin and glEnd are INVALID_OPERATION.
 void GLAPIENTRY glFlush(void) {
-    immediate([](Context& c) { c.flush(); });
+    immediate([](Context& c) {
+        if (c.outside()) c.flush();
+    });
 }
 void GLAPIENTRY glFinish(void) {
-    immediate([](Context& c) { c.finish(); });
+    immediate([](Context& c) {
+        if (c.outside()) c.finish();
+    });
 }
 void GLAPIENTRY glGetBooleanv(GLenum pname, GLboolean* params) {
     immediate([&](Context& c) { c.getBooleanv(pname, params); });
@@ -367,7 +389,7 @@ void GLAPIENTRY glGetLightiv(GLenum light, GLenum pname, GLint* params) {
     immediate([&](Context& c) {
         GLfloat v[4];
         if (!c.getLight(light, pname, v)) return;
-        for (int i = 0; i < paramCount(pname); ++i) params[i] = GLint(std::lround(v[i]));
+        for (int i = 0; i < paramCount(pname); ++i) params[i] = lightValueAsInt(pname, v[i]);
     });
 }
 void GLAPIENTRY glGetMaterialfv(GLenum face, GLenum pname, GLfloat* params) {
@@ -377,7 +399,7 @@ void GLAPIENTRY glGetMaterialiv(GLenum face, GLenum pname, GLint* params) {
     immediate([&](Context& c) {
         GLfloat v[4];
         if (!c.getMaterial(face, pname, v)) return;
-        for (int i = 0; i < paramCount(pname); ++i) params[i] = GLint(std::lround(v[i]));
+        for (int i = 0; i < paramCount(pname); ++i) params[i] = lightValueAsInt(pname, v[i]);
     });
 }
 void GLAPIENTRY glFogf(GLenum pname, GLfloat param) {

@@ -95,6 +95,11 @@ bool isColorMaterialMode(GLenum m) {
 
 vec4 vec4Of(const float* p) { return {p[0], p[1], p[2], p[3]}; }
 
+/// An enum passed as a float parameter (glLightModelf / glFogf), truncated as an integer
+/// conversion would be; a value no GLenum has (negative, huge, NaN) is 0, which no enum
+/// parameter accepts, so the caller reports INVALID_ENUM (casting it would be undefined).
+GLenum enumParam(float v) { return v >= 0.0f && v < 4294967296.0f ? GLenum(v) : GLenum(0); }
+
 }  // namespace
 
 void Context::light(GLenum lightName, GLenum pname, const float* p, int count) {
@@ -112,16 +117,18 @@ void Context::light(GLenum lightName, GLenum pname, const float* p, int count) {
         case GL_SPOT_DIRECTION:
             if (!vector) return setError(GL_INVALID_ENUM);
             break;
+        // §2.14.2 ranges, written so that NaN (in no range) is INVALID_VALUE too.
         case GL_SPOT_EXPONENT:
-            if (p[0] < 0.0f || p[0] > 128.0f) return setError(GL_INVALID_VALUE);
+            if (!(p[0] >= 0.0f && p[0] <= 128.0f)) return setError(GL_INVALID_VALUE);
             break;
         case GL_SPOT_CUTOFF:
-            if ((p[0] < 0.0f || p[0] > 90.0f) && p[0] != 180.0f) return setError(GL_INVALID_VALUE);
+            if (!(p[0] >= 0.0f && p[0] <= 90.0f) && p[0] != 180.0f)
+                return setError(GL_INVALID_VALUE);
             break;
         case GL_CONSTANT_ATTENUATION:
         case GL_LINEAR_ATTENUATION:
         case GL_QUADRATIC_ATTENUATION:
-            if (p[0] < 0.0f) return setError(GL_INVALID_VALUE);
+            if (!(p[0] >= 0.0f)) return setError(GL_INVALID_VALUE);
             break;
         default:
             return setError(GL_INVALID_ENUM);
@@ -158,7 +165,7 @@ void Context::material(GLenum face, GLenum pname, const float* p, int count) {
             if (!vector) return setError(GL_INVALID_ENUM);
             break;
         case GL_SHININESS:
-            if (p[0] < 0.0f || p[0] > 128.0f) return setError(GL_INVALID_VALUE);
+            if (!(p[0] >= 0.0f && p[0] <= 128.0f)) return setError(GL_INVALID_VALUE);  // NaN too
             break;
         default:
             return setError(GL_INVALID_ENUM);
@@ -187,7 +194,7 @@ void Context::lightModel(GLenum pname, const float* p, int count) {
             lighting_.twoSide = p[0] != 0.0f;
             return;
         case GL_LIGHT_MODEL_COLOR_CONTROL: {
-            const GLenum v = GLenum(p[0]);
+            const GLenum v = enumParam(p[0]);
             if (v != GL_SINGLE_COLOR && v != GL_SEPARATE_SPECULAR_COLOR)
                 return setError(GL_INVALID_ENUM);
             lighting_.separateSpecular = v == GL_SEPARATE_SPECULAR_COLOR;
@@ -219,13 +226,13 @@ void Context::fog(GLenum pname, const float* p, int count) {
     if (!outside()) return;
     switch (pname) {
         case GL_FOG_MODE: {
-            const GLenum m = GLenum(p[0]);
+            const GLenum m = enumParam(p[0]);
             if (m != GL_LINEAR && m != GL_EXP && m != GL_EXP2) return setError(GL_INVALID_ENUM);
             fog_.mode = m;
             return;
         }
         case GL_FOG_DENSITY:
-            if (p[0] < 0.0f) return setError(GL_INVALID_VALUE);
+            if (!(p[0] >= 0.0f)) return setError(GL_INVALID_VALUE);  // §3.10, NaN too
             fog_.density = p[0];
             return;
         case GL_FOG_START:

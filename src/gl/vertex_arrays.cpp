@@ -54,6 +54,9 @@ size_t strideOf(const ClientArray& a) {
 
 void Context::arrayPointer(GLenum array, GLint size, GLenum type, GLsizei stride,
                            const void* ptr) {
+    // GL 1.5 §2.6.3: only the commands it lists may run between glBegin and glEnd; the
+    // client-state ones are not among them (INVALID_OPERATION, state unchanged).
+    if (!outside()) return;
     ClientArray* a = nullptr;
     bool sizeOk = false, typeOk = false;
     // GL 1.5 table 2.4: sizes and types each array accepts.
@@ -97,6 +100,7 @@ void Context::arrayPointer(GLenum array, GLint size, GLenum type, GLsizei stride
 }
 
 void Context::clientState(GLenum array, bool on) {
+    if (!outside()) return;  // §2.6.3
     switch (array) {
         case GL_VERTEX_ARRAY: arrays_.vertex.enabled = on; return;
         case GL_NORMAL_ARRAY: arrays_.normal.enabled = on; return;
@@ -134,6 +138,7 @@ void Context::interleavedArrays(GLenum format, GLsizei stride, const void* point
         {GL_T2F_C4F_N3F_V3F, 2, 4, 3, true, GL_FLOAT, 2 * F, 6 * F, 9 * F, 12 * F},
         {GL_T4F_C4F_N3F_V4F, 4, 4, 4, true, GL_FLOAT, 4 * F, 8 * F, 11 * F, 15 * F},
     };
+    if (!outside()) return;  // §2.6.3
     const Layout* l = nullptr;
     for (const Layout& x : layouts)
         if (x.format == format) l = &x;
@@ -404,7 +409,11 @@ void Context::genBuffers(GLsizei n, GLuint* names) {
     for (GLsizei i = 0; i < n; ++i) {
         while (buffers_.count(nextBuffer_) || nextBuffer_ == 0) ++nextBuffer_;
         names[i] = nextBuffer_;
-        buffers_.emplace(nextBuffer_, BufferObject{});  // reserved (GL 1.5 §2.9)
+        // GL 1.5 §2.9: the name is reserved, but it names a buffer object (glIsBuffer) only
+        // once it is first bound; usage 0 marks "reserved, never bound" (see bindBuffer).
+        BufferObject reserved;
+        reserved.usage = 0;
+        buffers_.emplace(nextBuffer_, reserved);
         ++nextBuffer_;
     }
 }
@@ -430,13 +439,18 @@ void Context::deleteBuffers(GLsizei n, const GLuint* names) {
 
 bool Context::isBuffer(GLuint name) {
     if (!outside()) return false;
-    return name != 0 && buffers_.count(name) != 0;
+    const auto it = buffers_.find(name);
+    return name != 0 && it != buffers_.end() && it->second.usage != 0;  // bound once (§2.9)
 }
 
 void Context::bindBuffer(GLenum target, GLuint name) {
     if (!outside()) return;
     if (!isBufferTarget(target)) return setError(GL_INVALID_ENUM);
-    if (name != 0) buffers_.try_emplace(name);  // binding an unused name creates the object
+    if (name != 0) {
+        // Binding an unused or only reserved name creates the object (table 6.9 defaults).
+        BufferObject& b = buffers_[name];
+        if (b.usage == 0) b.usage = GL_STATIC_DRAW;
+    }
     (target == GL_ARRAY_BUFFER ? arrayBuffer_ : elementArrayBuffer_) = name;
 }
 
@@ -539,6 +553,7 @@ void Context::getBufferPointerv(GLenum target, GLenum pname, void** out) {
 }
 
 void Context::getPointerv(GLenum pname, void** out) {
+    if (!outside()) return;  // §2.6.3: a query, not allowed between glBegin and glEnd
     switch (pname) {
         case GL_VERTEX_ARRAY_POINTER: *out = const_cast<void*>(arrays_.vertex.pointer); return;
         case GL_NORMAL_ARRAY_POINTER: *out = const_cast<void*>(arrays_.normal.pointer); return;

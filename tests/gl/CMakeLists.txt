@@ -4,6 +4,13 @@ softgl_add_test(softgl_gl_test SOURCES gl_api_test.cpp
   LIBS softgl_gl softgl_raster softgl_shader softgl_math softgl_util)
 softgl_add_test(softgl_gl_attrib_test SOURCES gl_attrib_test.cpp
   LIBS softgl_gl softgl_raster softgl_shader softgl_math softgl_util)
+# --- Error semantics, behaviour and stress through the C API (gl_test_util.h shared).
+softgl_add_test(softgl_gl_errors_test SOURCES gl_errors_test.cpp
+  LIBS softgl_gl softgl_raster softgl_shader softgl_math softgl_util)
+softgl_add_test(softgl_gl_semantics_test SOURCES gl_semantics_test.cpp
+  LIBS softgl_gl softgl_raster softgl_shader softgl_math softgl_util)
+softgl_add_test(softgl_gl_stress_test SOURCES gl_stress_test.cpp
+  LIBS softgl_gl softgl_raster softgl_shader softgl_math softgl_util)
 # --- GL differential suite (issue #4): every programs/NAME.c is linked with harness.c twice,
 # --- glprog_NAME_mesa (Mesa's libOSMesa + libGLU) and glprog_NAME_softgl (libsoftgl, which
 # --- provides GL, GLU and OSMesa); softgl_gl_diff_test compares their images as
