@@ -250,9 +250,13 @@ Texture2D::LodChoice Texture2D::chooseLod(const SamplerState& sm, const float s[
     }
 
     // rho^2 of the quad in base-level texels (llvmpipe: no sqrt, per quad, inf/NaN -> 0).
+    // llvmpipe's d/dx is its top-right minus top-left lane, and its rows run top-down, so in
+    // GL window coordinates d/dx is taken along the quad's upper row (lanes 3 - 2) and d/dy
+    // down its left column (lanes 0 - 2, the sign squares away). Under perspective the two
+    // rows differ: using the lower row gave level blends up to 23/255 off (tex_mipmap_filters).
     const float fw = float(b.width), fh = float(b.height);
-    const float sx = (s[1] - s[0]) * fw, tx = (t[1] - t[0]) * fh;
-    const float sy = (s[2] - s[0]) * fw, ty = (t[2] - t[0]) * fh;
+    const float sx = (s[3] - s[2]) * fw, tx = (t[3] - t[2]) * fh;
+    const float sy = (s[0] - s[2]) * fw, ty = (t[0] - t[2]) * fh;
     float rho2 = std::max(sx * sx + tx * tx, sy * sy + ty * ty);
     if (!std::isfinite(rho2)) rho2 = 0.0f;
 

@@ -7,8 +7,11 @@
 // (L, L, L, 1), alpha A as (0, 0, 0, A), intensity I as (I, I, I, I)), because that is what
 // Mesa's llvmpipe stores for unsized and 8-bit internal formats, and sampling must give its
 // values. Where the spec leaves freedom the sampler does what llvmpipe (Mesa 22.3) does:
-//  - one level of detail per 2x2 quad, from lane 1 - lane 0 (d/dx) and lane 2 - lane 0
-//    (d/dy); rho^2 = max(dsdx^2 + dtdx^2, dsdy^2 + dtdy^2) in texels of the base level;
+//  - one level of detail per 2x2 quad, from the quad's upper row, lane 3 - lane 2 (d/dx),
+//    and its left column, lane 0 - lane 2 (d/dy): llvmpipe differences its top-left lane
+//    with its right and lower neighbours, and its rows run top-down (GL's upper row first);
+//    rho^2 = max(dsdx^2 + dtdx^2, dsdy^2 + dtdy^2) in texels of the base level (the default
+//    GALLIVM_PERF: no rho approximation, no brilinear);
 //  - lambda = 0.5 * fastLog2(rho^2), fastLog2 being the piecewise-linear log2 (exact at powers
 //    of two); NEAREST_MIPMAP_* picks round(log2 rho) exactly from the exponent of rho^2;
 //  - the magnification/minification switch at c = 0 for every filter combination (GL 3.1+
@@ -78,9 +81,10 @@ class Texture2D {
     int levelCount() const { return int(levels_.size()); }
 
     /// Samples the four lanes of a fragment quad at texture coordinates (s, t) in [0, 1]
-    /// texture space; lane layout as FragmentQuad (lane 1 - lane 0 is d/dx, lane 2 - lane 0 is
-    /// d/dy), from which the level of detail is computed. The texture must be complete for
-    /// `sampler` (gl/ checks); otherwise missing levels sample as transparent black.
+    /// texture space; lane layout as FragmentQuad (lane i at pixel (x + (i & 1), y + (i >> 1)),
+    /// GL window coordinates); the level of detail comes from lanes 3 - 2 (d/dx) and
+    /// 0 - 2 (d/dy), as llvmpipe's. The texture must be complete for `sampler` (gl/ checks);
+    /// otherwise missing levels sample as transparent black.
     void sampleQuad(const SamplerState& sampler, const float s[4], const float t[4],
                     vec4 out[4]) const;
 

@@ -7,6 +7,10 @@
 // comparison is exact for the fixed-point (REPEAT / CLAMP_TO_EDGE) path; the float path
 // (CLAMP, CLAMP_TO_BORDER, MIRRORED_REPEAT) may differ by 1 in the final unorm8 rounding of
 // non-representable float results (tolerance 1, stated per case).
+// Perspective cases (qTop != 1) pass projective coordinates (s, t, 0, q): s numerators linear
+// in x, t numerators linear in y, q from 1 at y = 0 to qTop at y = H, all dyadic at pixel
+// centres, so the texture coordinates s/q, t/q change from row to row as on a receding floor
+// (the two rows of a quad have different d/dx) while llvmpipe's interpolation stays exact.
 #include <GL/gl.h>
 #include <GL/osmesa.h>
 #include <gtest/gtest.h>
@@ -29,6 +33,7 @@ struct MesaCase {
     GLenum minFilter, magFilter, wrapS, wrapT;
     float s0, t0, s1, t1;  ///< texture coordinates at the quad's corners (0,0) and (W,H)
     int tolerance;
+    float qTop = 1.0f;  ///< q at y = H (q = 1 at y = 0); 1 for affine cases
     float border[4] = {0.2f, 0.4f, 0.6f, 0.8f};
 };
 
@@ -111,10 +116,10 @@ TEST_P(SamplerVsMesa, PixelsMatch) {
     glMatrixMode(GL_MODELVIEW);
     glLoadIdentity();
     glBegin(GL_QUADS);
-    glTexCoord2f(k.s0, k.t0), glVertex2f(0, 0);
-    glTexCoord2f(k.s1, k.t0), glVertex2f(W, 0);
-    glTexCoord2f(k.s1, k.t1), glVertex2f(W, H);
-    glTexCoord2f(k.s0, k.t1), glVertex2f(0, H);
+    glTexCoord4f(k.s0, k.t0, 0, 1), glVertex2f(0, 0);
+    glTexCoord4f(k.s1, k.t0, 0, 1), glVertex2f(W, 0);
+    glTexCoord4f(k.s1, k.t1, 0, k.qTop), glVertex2f(W, H);
+    glTexCoord4f(k.s0, k.t1, 0, k.qTop), glVertex2f(0, H);
     glEnd();
     glFinish();
     ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR));
@@ -132,8 +137,12 @@ TEST_P(SamplerVsMesa, PixelsMatch) {
             float s[4], t[4];
             for (int i = 0; i < 4; ++i) {
                 const float px = float(x + (i & 1)) + 0.5f, py = float(y + (i >> 1)) + 0.5f;
-                s[i] = k.s0 + (k.s1 - k.s0) * (px / W);
-                t[i] = k.t0 + (k.t1 - k.t0) * (py / H);
+                // Exact dyadic numerators and q, then times 1/q as the fixed-function stage
+                // does (llvmpipe's projective lookup gives the same, measured: tolerance 0).
+                const float q = 1.0f + (k.qTop - 1.0f) * (py / H);
+                const float inv = 1.0f / q;
+                s[i] = (k.s0 + (k.s1 - k.s0) * (px / W)) * inv;
+                t[i] = (k.t0 + (k.t1 - k.t0) * (py / H)) * inv;
             }
             sgl::vec4 out[4];
             tex.sampleQuad(sm, s, t, out);
@@ -180,6 +189,18 @@ const MesaCase kCases[] = {
     {"MipLinearLinearRect", 64, 16, 7, GL_LINEAR_MIPMAP_LINEAR, GL_NEAREST, GL_REPEAT, GL_REPEAT, 0.0f, 0.0f, 6.0f, 5.0f, 0},
     {"MipLinearLinearMag", 16, 16, 5, GL_LINEAR_MIPMAP_LINEAR, GL_NEAREST, GL_REPEAT, GL_REPEAT, 0.0f, 0.0f, 0.5f, 0.75f, 0},
     {"MipLinearLinearFloat", 64, 64, 7, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_MIRRORED_REPEAT, GL_CLAMP, 0.0f, 0.0f, 3.0f, 2.0f, 1},
+    // Perspective (tex_mipmap_filters' receding floor): lambda from 3 (bottom, d/dy wins) to 0
+    // (top, d/dx wins); where d/dx wins the blend weight depends on which row gives d/dx.
+    {"PerspMipLinearLinear", 64, 64, 7, GL_LINEAR_MIPMAP_LINEAR, GL_NEAREST, GL_REPEAT, GL_REPEAT, 0.0f, 0.0f, 4.0f, 8.0f, 0, 4.0f},
+    {"PerspMipNearestLinear", 64, 64, 7, GL_NEAREST_MIPMAP_LINEAR, GL_NEAREST, GL_REPEAT, GL_REPEAT, 0.0f, 0.0f, 4.0f, 8.0f, 0, 4.0f},
+    {"PerspMipLinearNearest", 64, 64, 7, GL_LINEAR_MIPMAP_NEAREST, GL_NEAREST, GL_REPEAT, GL_REPEAT, 0.0f, 0.0f, 4.0f, 8.0f, 0, 4.0f},
+    {"PerspMipLinearLinearEdge", 32, 64, 7, GL_LINEAR_MIPMAP_LINEAR, GL_LINEAR, GL_CLAMP_TO_EDGE, GL_REPEAT, 0.0f, 0.0f, 2.0f, 6.0f, 0, 3.0f},
+    {"PerspMipLinearLinearFloat", 64, 64, 7, GL_LINEAR_MIPMAP_LINEAR, GL_NEAREST, GL_MIRRORED_REPEAT, GL_CLAMP, 0.0f, 0.0f, 4.0f, 8.0f, 1, 4.0f},
+    // Large derivatives: lambda beyond the last level (6) at the bottom, clamped to it.
+    {"PerspMipLinearLinearFar", 64, 64, 7, GL_LINEAR_MIPMAP_LINEAR, GL_NEAREST, GL_REPEAT, GL_REPEAT, 0.0f, 0.0f, 160.0f, 64.0f, 0, 8.0f},
+    // No mipmaps, min != mag filter: the min/mag switch per quad from the same rho.
+    {"PerspLinearNoMip", 64, 64, 1, GL_LINEAR, GL_NEAREST, GL_REPEAT, GL_REPEAT, 0.0f, 0.0f, 2.0f, 4.0f, 0, 4.0f},
+    {"PerspNearestNoMip", 64, 64, 1, GL_NEAREST, GL_LINEAR, GL_REPEAT, GL_REPEAT, 0.0f, 0.0f, 2.0f, 4.0f, 0, 4.0f},
 };
 // clang-format on
 

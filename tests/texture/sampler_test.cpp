@@ -110,6 +110,30 @@ TEST(Sampler, LevelOfDetail) {
     EXPECT_EQ(lod.filter, TexFilter::Linear);
 }
 
+TEST(Sampler, LevelOfDetailTakesDdxFromTheUpperRow) {
+    // A quad whose rows differ (perspective): the lower row (lanes 0, 1) steps 2 texels in x,
+    // the upper row (lanes 2, 3) 8 texels; t steps 1 texel upwards. llvmpipe takes d/dx from
+    // its top row, which is GL's upper one: rho^2 = max(8^2, 1^2) = 64, lambda = 3 (the lower
+    // row would give max(2^2, 1^2) = 4, lambda = 1).
+    Texture2D t;
+    for (int l = 0, w = 64; l < 7; ++l, w /= 2)
+        t.setLevel(l, w, w, std::vector<uint8_t>(size_t(w) * size_t(w) * 4, 0));
+    SamplerState sm;
+    sm.minFilter = TexFilter::LinearMipmapLinear;
+    const float s[4] = {0.0f, 2.0f / 64, 0.0f, 8.0f / 64};
+    const float tt[4] = {0.0f, 0.0f, 1.0f / 64, 1.0f / 64};
+    const auto lod = t.chooseLod(sm, s, tt);
+    EXPECT_EQ(lod.level0, 3);
+    EXPECT_EQ(lod.level1, 4);
+    EXPECT_EQ(lod.mipWeight, 0.0f);
+    // d/dy is the left column (lanes 0, 2): s stepping 16 texels there dominates.
+    const float s2[4] = {0.0f, 1.0f / 64, 16.0f / 64, 17.0f / 64};
+    const auto lod2 = t.chooseLod(sm, s2, tt);  // rho^2 = 16^2 + 1 = 257: lambda 4.0019
+    EXPECT_EQ(lod2.level0, 4);
+    EXPECT_EQ(lod2.level1, 5);
+    EXPECT_NEAR(lod2.mipWeight, 0.5f * (1.0f / 256.0f), 1e-6f);
+}
+
 TEST(Sampler, BadInputStaysDefined) {
     Texture2D t;
     SamplerState sm;
