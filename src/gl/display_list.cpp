@@ -126,6 +126,9 @@ void Context::callLists(GLsizei n, GLenum type, const void* lists) {
             case GL_FLOAT: {
                 float v;
                 std::memcpy(&v, p, 4);
+                // A float with no int value (NaN, +-inf, beyond 2^31) names no list; casting
+                // it would be undefined behaviour. Such an entry is skipped.
+                if (!(v > -2147483648.0f && v < 2147483648.0f)) continue;
                 name = GLuint(GLint(v));
                 break;
             }

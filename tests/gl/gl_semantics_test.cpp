@@ -145,6 +145,16 @@ TEST_F(GlTest, CallListsEveryTypeWithListBase) {
     EXPECT_EQ(errorName(glGetError()), errorName(GL_NO_ERROR));
 }
 
+TEST_F(GlTest, CallListsFloatNamesWithoutAnIntegerValue) {
+    markerList(9, 1);
+    markerList(13, 2);
+    glListBase(10);
+    const GLfloat names[] = {1e30f, -1e30f, std::nanf(""), INFINITY, -1.0f, 3.0f};
+    glCallLists(6, GL_FLOAT, names);  // only 10 - 1 and 10 + 3 name lists
+    EXPECT_EQ(modelviewX(), 3.0);
+    EXPECT_EQ(errorName(glGetError()), errorName(GL_NO_ERROR));
+}
+
 TEST_F(GlTest, ListBaseIsCompiledIntoLists) {
     markerList(101, 1);
     markerList(201, 2);
