@@ -235,6 +235,8 @@ void Context::getIntegerv(GLenum pname, GLint* out) {
         double x = v->v[i];
         // §6.1.2: colours (and normals, depth values) map [-1, 1] onto [-2^31, 2^31 - 1].
         if (v->kind == StateValue::Kind::Color) x = (4294967295.0 * x - 1.0) / 2.0;
+        // NaN (e.g. a matrix after glTranslatef(NaN)) has no integer: 0, not an undefined cast.
+        if (std::isnan(x)) x = 0.0;
         x = std::round(x);
         out[i] = GLint(std::clamp(x, double(std::numeric_limits<GLint>::min()),
                                   double(std::numeric_limits<GLint>::max())));

@@ -430,6 +430,25 @@ TEST_F(GlTest, SingularAndHugeMatricesDoNotCrash) {
     expectDrawingStillWorks(ctx(), 55);
 }
 
+TEST_F(GlTest, NaNAndInfiniteStateReadsAsIntegersWithoutUndefinedCasts) {
+    const GLfloat m[16] = {1,        0,         0, 0, 0, 1, 0, 0, 0, 0, 1, 0, std::nanf(""),
+                           INFINITY, -INFINITY, 1};
+    glLoadMatrixf(m);
+    GLint iv[16];
+    glGetIntegerv(GL_MODELVIEW_MATRIX, iv);
+    EXPECT_EQ(iv[0], 1);  // the entries that are numbers still convert exactly
+    EXPECT_EQ(iv[1], 0);
+    EXPECT_EQ(iv[13], INT_MAX);  // +inf clamps to the most positive integer
+    EXPECT_EQ(iv[14], INT_MIN);
+    glColor4f(INFINITY, -INFINITY, 2.0f, -2.0f);  // current colour is not clamped
+    glGetIntegerv(GL_CURRENT_COLOR, iv);
+    EXPECT_EQ(iv[0], INT_MAX);
+    EXPECT_EQ(iv[1], INT_MIN);
+    EXPECT_EQ(iv[2], INT_MAX);
+    EXPECT_EQ(iv[3], INT_MIN);
+    EXPECT_EQ(errorName(glGetError()), errorName(GL_NO_ERROR));
+}
+
 TEST_F(GlTest, HugeLineWidthAndPointSizeAreClampedToTheirRanges) {
     init(64, 64);
     GLfloat lineRange[2] = {0, 0}, pointRange[2] = {0, 0};
