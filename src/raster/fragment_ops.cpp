@@ -73,7 +73,25 @@ void blendPixel(const BlendState& b, const vec4& srcIn, uint8_t* dst, const bool
     }
 }
 
-int processQuad(const FragmentContext& ctx, FragmentQuad& quad, const double (&depth)[4]) {
+uint32_t earlyDepthTest(const FragmentContext& ctx, int x, int y, uint32_t mask,
+                        const double (&depth)[4], uint32_t (&keys)[4]) {
+    if (!ctx.depthTest || ctx.writesDepth) return mask;
+    const Framebuffer& fb = *ctx.framebuffer;
+    const DepthFormat fmt = fb.depthFormat();
+    const uint32_t* depthBuf = fb.depthKeys();
+    const size_t w = size_t(fb.width());
+    uint32_t pass = 0;
+    for (int i = 0; i < 4; ++i) {
+        if (!(mask & (1u << i))) continue;
+        keys[i] = depthToKey(fmt, depth[i]);
+        const size_t at = size_t(y + (i >> 1)) * w + size_t(x + (i & 1));
+        if (compare(ctx.state->depthFunc, keys[i], depthBuf[at])) pass |= 1u << i;
+    }
+    return pass;
+}
+
+int processQuad(const FragmentContext& ctx, FragmentQuad& quad, const double (&depth)[4],
+                const uint32_t* pretestedKeys) {
     Framebuffer& fb = *ctx.framebuffer;
     const PipelineState& st = *ctx.state;
     const DepthFormat fmt = fb.depthFormat();
@@ -97,8 +115,12 @@ int processQuad(const FragmentContext& ctx, FragmentQuad& quad, const double (&d
     // Early depth test: the program cannot change depth, so testing before shading gives the
     // same result. The depth write waits until after shading, since a discard cancels it.
     if (ctx.depthTest && !ctx.writesDepth) {
-        for (int i = 0; i < 4; ++i) keys[i] = depthToKey(fmt, depth[i]);
-        mask = depthTest(mask);
+        if (pretestedKeys) {  // earlyDepthTest already reduced quad.mask
+            for (int i = 0; i < 4; ++i) keys[i] = pretestedKeys[i];
+        } else {
+            for (int i = 0; i < 4; ++i) keys[i] = depthToKey(fmt, depth[i]);
+            mask = depthTest(mask);
+        }
         if (!mask) return 0;
     }
 

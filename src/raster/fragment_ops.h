@@ -31,7 +31,13 @@ struct FragmentContext {
 /// Runs the fragment stages for `quad`, whose inputs the rasterizer has filled in, with
 /// quad.mask the coverage and depth[i] the window depth of lane i including polygon offset.
 /// Returns the number of lanes written.
-int processQuad(const FragmentContext& ctx, FragmentQuad& quad, const double (&depth)[4]);
+int processQuad(const FragmentContext& ctx, FragmentQuad& quad, const double (&depth)[4],
+                const uint32_t* pretestedKeys = nullptr);
+/// The early depth test alone, before interpolation and shading: the lanes of `mask` whose
+/// depth passes against the buffer, with their keys in `keys`. Returns `mask` unchanged when
+/// the early test does not apply (no depth test, or a program that writes depth).
+uint32_t earlyDepthTest(const FragmentContext& ctx, int x, int y, uint32_t mask,
+                        const double (&depth)[4], uint32_t (&keys)[4]);
 
 /// Evaluates `a OP b` for the depth test.
 inline bool compare(CompareFunc f, uint32_t a, uint32_t b) {

@@ -142,6 +142,12 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
     lines_.clear();
     points_.clear();
 
+    // Clip outcodes once per shaded vertex, not once per primitive that uses it.
+    const size_t slots = shaded_.valid.size();
+    outcodes_.resize(slots);
+    for (size_t i = 0; i < slots; ++i)
+        outcodes_[i] = shaded_.valid[i] ? b.planes.outcode(shaded_.at(uint32_t(i))) : 0;
+
     const int nv = verticesPerPrimitive(topology);
     const float lineWidth = state.lineWidth;
     // GL edge flags apply to independent triangles, quads and polygons (GL 1.5 §2.6.2).
@@ -165,7 +171,8 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
             if (vertexEdgeFlags)
                 for (int i = 0; i < 3; ++i)
                     if (!shaded_.edge[p.v[i]]) edges &= uint8_t(~(1u << i));
-            emitTriangle(tri, pv, edges, b, stats);
+            const uint32_t codes[3] = {outcodes_[p.v[0]], outcodes_[p.v[1]], outcodes_[p.v[2]]};
+            emitTriangle(tri, codes, pv, edges, b, stats);
         } else if (nv == 2) {
             emitLine(v[0], v[1], pv, lineWidth, 0.0, true, b, stats);
         } else {
@@ -183,12 +190,11 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
     return stats;
 }
 
-void Renderer::emitTriangle(const float* const (&v)[3], const float* provoking, uint8_t edges,
-                            Batch& b, DrawStats& stats) {
+void Renderer::emitTriangle(const float* const (&v)[3], const uint32_t (&codes)[3],
+                            const float* provoking, uint8_t edges, Batch& b, DrawStats& stats) {
     const PipelineState& st = *b.state;
     // Clip: trivially reject when all three are outside one plane, accept when none is out.
-    const uint32_t c0 = b.planes.outcode(v[0]), c1 = b.planes.outcode(v[1]),
-                   c2 = b.planes.outcode(v[2]);
+    const uint32_t c0 = codes[0], c1 = codes[1], c2 = codes[2];
     if (c0 & c1 & c2) {
         ++stats.clippedAway;
         return;

@@ -54,8 +54,8 @@ public:
 
 private:
     struct Batch;
-    void emitTriangle(const float* const (&v)[3], const float* provoking, uint8_t edges,
-                      Batch& b, DrawStats& stats);
+    void emitTriangle(const float* const (&v)[3], const uint32_t (&codes)[3],
+                      const float* provoking, uint8_t edges, Batch& b, DrawStats& stats);
     void emitLine(const float* a, const float* b, const float* provoking, float width,
                   double depthOffset, bool frontFacing, Batch& batch, DrawStats& stats);
     void emitPoint(const float* v, double depthOffset, bool frontFacing, Batch& batch,
@@ -64,6 +64,7 @@ private:
 
     ThreadPool* pool_ = nullptr;
     ShadedVertices shaded_;
+    std::vector<uint32_t> outcodes_;  ///< per shaded slot, ClipPlanes::outcode
     std::vector<uint32_t> elements_;
     std::vector<AssembledPrimitive> primitives_;
     std::vector<TriangleSetup> triangles_;

@@ -32,11 +32,6 @@ WindowVertex WindowTransform::apply(const float* clip) const {
             double(clip[2]) * invW * scaleZ + offsetZ, float(invW)};
 }
 
-PixelRect intersect(const PixelRect& a, const PixelRect& b) {
-    return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1),
-            std::min(a.y1, b.y1)};
-}
-
 namespace {
 
 // Window coordinate to sub-pixel units, rounding to nearest with ties to even (as llvmpipe

@@ -31,7 +31,10 @@ struct PixelRect {
     int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
     bool empty() const { return x1 < x0 || y1 < y0; }
 };
-PixelRect intersect(const PixelRect& a, const PixelRect& b);
+inline PixelRect intersect(const PixelRect& a, const PixelRect& b) {
+    return {a.x0 > b.x0 ? a.x0 : b.x0, a.y0 > b.y0 ? a.y0 : b.y0, a.x1 < b.x1 ? a.x1 : b.x1,
+            a.y1 < b.y1 ? a.y1 : b.y1};
+}
 
 /// A triangle ready for rasterization, wound counter-clockwise in window coordinates.
 /// Edge i is opposite vertex i: E_i(P) = a[i] * Px + b[i] * Py + c[i], with P in sub-pixel

@@ -61,42 +61,62 @@ int rasterizeTriangle(const FragmentContext& ctx, const TriangleSetup& t, const 
     FragmentQuad quad;
     quad.gl_FrontFacing = t.frontFacing;
     const int qx0 = r.x0 & ~1, qy0 = r.y0 & ~1;
+    // Edge values step exactly in int64: E(px + 1, py) = E + a S, E(px, py + 1) = E + b S.
+    int64_t rowE[3];  // at the centre of pixel (qx0, qy) for the current row of quads
+    for (int k = 0; k < 3; ++k)
+        rowE[k] = t.a[k] * (qx0 * S + Half) + t.b[k] * (qy0 * S + Half) + t.c[k];
+    const bool pretest = ctx.depthTest && !ctx.writesDepth;
     for (int qy = qy0; qy <= r.y1; qy += 2) {
+        int64_t quadE[3] = {rowE[0], rowE[1], rowE[2]};
+        for (int k = 0; k < 3; ++k) rowE[k] += 2 * t.b[k] * S;
         for (int qx = qx0; qx <= r.x1; qx += 2) {
             // Edge values at the four pixel centres, exact in int64.
             int64_t e[3][4];
-            uint32_t mask = 0;
-            for (int i = 0; i < 4; ++i) {
-                const int px = qx + (i & 1), py = qy + (i >> 1);
-                const int64_t X = px * S + Half, Y = py * S + Half;
-                bool inside = px >= r.x0 && px <= r.x1 && py >= r.y0 && py <= r.y1;
-                for (int k = 0; k < 3; ++k) {
-                    e[k][i] = t.a[k] * X + t.b[k] * Y + t.c[k];
-                    inside = inside && e[k][i] + t.bias[k] >= 0;
-                }
-                if (inside) mask |= 1u << i;
+            uint32_t mask = 0xf;
+            for (int k = 0; k < 3; ++k) {
+                const int64_t dx = t.a[k] * S, dy = t.b[k] * S;
+                e[k][0] = quadE[k];
+                e[k][1] = quadE[k] + dx;
+                e[k][2] = quadE[k] + dy;
+                e[k][3] = quadE[k] + dx + dy;
+                quadE[k] += 2 * dx;
+                for (int i = 0; i < 4; ++i)
+                    if (e[k][i] + t.bias[k] < 0) mask &= ~(1u << i);
             }
             if (!mask) continue;
-            // Screen-space barycentrics, perspective-correct weights, depth.
-            float linear[3][4], persp[3][4];
-            double depth[4];
+            // Lanes outside the rectangle (tile, viewport, scissor) are not covered.
+            if (qx < r.x0) mask &= 0b1010;
+            if (qx + 1 > r.x1) mask &= 0b0101;
+            if (qy < r.y0) mask &= 0b1100;
+            if (qy + 1 > r.y1) mask &= 0b0011;
+            if (!mask) continue;
+            // Screen-space barycentrics and depth, then early depth rejection before the
+            // perspective weights, interpolation and shading (the same result: the test sees
+            // the same buffer either way).
+            double l[3][4], depth[4];
             for (int i = 0; i < 4; ++i) {
-                double l[3], q = 0.0;
-                for (int k = 0; k < 3; ++k) {
-                    l[k] = double(e[k][i]) * t.invArea2;
-                    q += l[k] * double(t.invW[k]);
-                }
+                for (int k = 0; k < 3; ++k) l[k][i] = double(e[k][i]) * t.invArea2;
                 // Depth relative to vertex 0: the weights of vertices 1 and 2 times the
                 // differences, so a plane of constant depth gives that depth exactly (the
                 // three weights need not sum to exactly 1 in double, and a constant z at a
                 // quantisation tie, like 0.5 at 24 bits, would otherwise round both ways).
                 const double z =
-                    t.z[0] + l[1] * (t.z[1] - t.z[0]) + l[2] * (t.z[2] - t.z[0]);
-                for (int k = 0; k < 3; ++k) {
-                    linear[k][i] = float(l[k]);
-                    persp[k][i] = float(l[k] * double(t.invW[k]) / q);
-                }
+                    t.z[0] + l[1][i] * (t.z[1] - t.z[0]) + l[2][i] * (t.z[2] - t.z[0]);
                 depth[i] = clampDepth(z + t.depthOffset);
+            }
+            uint32_t keys[4] = {0, 0, 0, 0};
+            if (pretest) {
+                mask = earlyDepthTest(ctx, qx, qy, mask, depth, keys);
+                if (!mask) continue;
+            }
+            float linear[3][4], persp[3][4];
+            for (int i = 0; i < 4; ++i) {
+                double q = 0.0;
+                for (int k = 0; k < 3; ++k) q += l[k][i] * double(t.invW[k]);
+                for (int k = 0; k < 3; ++k) {
+                    linear[k][i] = float(l[k][i]);
+                    persp[k][i] = float(l[k][i] * double(t.invW[k]) / q);
+                }
                 quad.gl_FragCoord[i] = vec4(float(qx + (i & 1)) + 0.5f,
                                             float(qy + (i >> 1)) + 0.5f, float(depth[i]), float(q));
             }
@@ -104,7 +124,7 @@ int rasterizeTriangle(const FragmentContext& ctx, const TriangleSetup& t, const 
             quad.x = qx;
             quad.y = qy;
             quad.mask = mask;
-            written += processQuad(ctx, quad, depth);
+            written += processQuad(ctx, quad, depth, pretest ? keys : nullptr);
         }
     }
     return written;
