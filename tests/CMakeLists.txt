@@ -61,3 +61,7 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/texture/CMakeLists.txt)
   add_subdirectory(texture)
 endif()
+# --- OSMesa API and installation (tests/osmesa/, tests/install/, issue #4): own CMakeLists.txt.
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/osmesa/CMakeLists.txt)
+  add_subdirectory(osmesa)
+endif()
