@@ -40,3 +40,9 @@ add_subdirectory(src/app)
 if(SOFTGL_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
+
+# bench/ (issue #5): softgl against Mesa's llvmpipe, and per-stage microbenchmarks.
+option(SOFTGL_BUILD_BENCH "Build the benchmarks (needs OSMesa and Google Benchmark)" ${SOFTGL_BUILD_TESTS})
+if(SOFTGL_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -14,12 +14,59 @@
 #     box.obj              cube as 6 quads, with o/usemtl statements
 #     spider.obj           1,368 faces in i/j/k form, with g/usemtl/vt/vn statements
 #
-# Usage: scripts/fetch_assets.sh   (needs apt-get and network access to the Debian archive)
+#   npm's `bunny` package 1.0.1 (the registry's tarball; index.js exports {positions, cells}):
+#     bunny_npm.off        the small Stanford bunny, 1,839 vertices, 3,674 triangles (open),
+#                          converted to OFF here; the benchmark's fill-bound mesh (issue #5)
+#
+# Usage: scripts/fetch_assets.sh   (needs apt-get and network access to the Debian archive,
+#                                   and npm, curl or wget with access to registry.npmjs.org)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 dest=assets/meshes
 cgal_files=(bunny00.off elephant.off mesh_with_border.off cube_quad.off mesh_with_colors.off)
 assimp_files=(box.obj spider.obj)
+
+# npm's bunny: fetched and converted on its own, so the Debian meshes' early exit below
+# does not skip it.
+npm_bunny=bunny_npm.off
+npm_version=1.0.1
+if [ ! -s "$dest/$npm_bunny" ]; then
+  mkdir -p "$dest"
+  ntmp=$(mktemp -d)
+  trap 'rm -rf "$ntmp"' EXIT
+  tgz="$ntmp/bunny-$npm_version.tgz"
+  url="https://registry.npmjs.org/bunny/-/bunny-$npm_version.tgz"
+  if command -v npm > /dev/null; then
+    (cd "$ntmp" && npm pack --silent "bunny@$npm_version" > /dev/null)
+  elif command -v curl > /dev/null; then
+    curl -fsSL -o "$tgz" "$url"
+  else
+    wget -q -O "$tgz" "$url"
+  fi
+  tar -xzf "$tgz" -C "$ntmp" package/index.js
+  # index.js is `exports.positions=[[x,y,z],...];exports.cells=[[i,j,k],...]`: one array
+  # per line after the split, one vertex or triangle per "],[".
+  tr -d ' \n\r' < "$ntmp/package/index.js" |
+    sed 's/;*exports\.cells=/\n/; s/^exports\.positions=//; s/;*$//' |
+    awk 'NR == 1 { gsub(/^\[\[|\]\]$/, ""); nv = split($0, v, /\],\[/) }
+         NR == 2 { gsub(/^\[\[|\]\]$/, ""); nf = split($0, f, /\],\[/) }
+         END {
+           print "OFF"; print nv, nf, 0
+           for (i = 1; i <= nv; i++) { gsub(/,/, " ", v[i]); print v[i] }
+           for (i = 1; i <= nf; i++) { gsub(/,/, " ", f[i]); print 3, f[i] }
+         }' > "$dest/$npm_bunny.part"
+  read -r nnv nnf _ < <(sed -n 2p "$dest/$npm_bunny.part")
+  ntris=$(awk 'NR > 2 && NF == 4 && $1 == 3 { n++ } END { print n + 0 }' "$dest/$npm_bunny.part")
+  if [ "$nnv" != 1839 ] || [ "$nnf" != 3674 ] || [ "$ntris" != 3674 ]; then
+    echo "fetch_assets: unexpected npm bunny (nv=$nnv nf=$nnf triangles=$ntris)" >&2
+    rm -f "$dest/$npm_bunny.part"
+    exit 1
+  fi
+  mv "$dest/$npm_bunny.part" "$dest/$npm_bunny"
+  rm -rf "$ntmp"
+  trap - EXIT
+  echo "fetch_assets: $dest/$npm_bunny (npm bunny $npm_version: $nnf triangles)"
+fi
 
 missing=0
 for f in "${cgal_files[@]}" "${assimp_files[@]}"; do

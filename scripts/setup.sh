@@ -4,7 +4,8 @@
 #   build:  cmake ninja-build g++ pkg-config libstb-dev libcli11-dev
 #   tests:  libgtest-dev libgmock-dev libglm-dev (math oracle), libosmesa6-dev libgl-dev
 #           libglu1-mesa-dev (Mesa's software OpenGL: image oracle, test/bench only)
-#   bench:  libbenchmark-dev
+#   bench:  libbenchmark-dev; curl ca-certificates (fetch_assets.sh: the npm bunny's tarball
+#           when npm is not installed)
 set -euo pipefail
 
 packages=(
@@ -12,7 +13,7 @@ packages=(
   libstb-dev libcli11-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libglm-dev
   libosmesa6-dev libgl-dev libglu1-mesa-dev
-  libbenchmark-dev
+  libbenchmark-dev curl ca-certificates
 )
 
 missing=()
