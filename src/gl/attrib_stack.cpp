@@ -14,6 +14,7 @@ void Context::pushAttrib(GLbitfield mask) {
     f.mask = mask;
     f.color = color_, f.texCoord = texCoord_, f.normal = normal_, f.edgeFlag = edgeFlag_;
     f.state = state_;
+    f.lineWidth = lineWidth_, f.pointSize = pointSize_;
     f.cullEnabled = cullEnabled_, f.cullFace = cullFace_, f.frontFace = frontFace_;
     f.depthFunc = depthFunc_;
     f.blendSrcRgb = blendSrcRgb_, f.blendDstRgb = blendDstRgb_;
@@ -43,10 +44,12 @@ void Context::popAttrib() {
     }
     if (m & GL_POINT_BIT) {
         state_.pointSize = s.pointSize;
+        pointSize_ = f.pointSize;
         inert(GL_POINT_SMOOTH);
     }
     if (m & GL_LINE_BIT) {
         state_.lineWidth = s.lineWidth;
+        lineWidth_ = f.lineWidth;
         inert(GL_LINE_SMOOTH);
         inert(GL_LINE_STIPPLE);
     }

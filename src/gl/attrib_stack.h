@@ -19,6 +19,7 @@ struct Context::AttribFrame {
     // The groups kept in the raster state (viewport, scissor, depth, blend, colour mask,
     // polygon, line and point state) and the GL enums queries return.
     PipelineState state;
+    float lineWidth = 1.0f, pointSize = 1.0f;  // as specified
     bool cullEnabled = false;
     GLenum cullFace = 0, frontFace = 0, depthFunc = 0;
     GLenum blendSrcRgb = 0, blendDstRgb = 0, blendSrcAlpha = 0, blendDstAlpha = 0, blendEq = 0;

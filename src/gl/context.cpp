@@ -121,7 +121,9 @@ bool isFace(GLenum f) { return f == GL_FRONT || f == GL_BACK || f == GL_FRONT_AN
 
 bool isPrimitive(GLenum m) { return m <= GL_POLYGON; }  // GL_POINTS (0) .. GL_POLYGON (9)
 
-double clamp01(double v) { return std::clamp(v, 0.0, 1.0); }
+/// Clamps to [0, 1]; NaN gives 0 (std::clamp would pass NaN through into the state).
+double clamp01(double v) { return v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0; }
+float clamp01f(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
 
 }  // namespace
 
@@ -196,8 +198,7 @@ void Context::clear(GLbitfield mask) {
 void Context::clearColor(float r, float g, float b, float a) {
     if (!outside()) return;
     // GL 1.5 clamps clear values to [0, 1].
-    clearColor_ = {std::clamp(r, 0.0f, 1.0f), std::clamp(g, 0.0f, 1.0f), std::clamp(b, 0.0f, 1.0f),
-                   std::clamp(a, 0.0f, 1.0f)};
+    clearColor_ = {clamp01f(r), clamp01f(g), clamp01f(b), clamp01f(a)};
 }
 
 void Context::clearDepth(double depth) {
@@ -208,10 +209,11 @@ void Context::clearDepth(double depth) {
 void Context::viewport(GLint x, GLint y, GLsizei width, GLsizei height) {
     if (!outside()) return;
     if (width < 0 || height < 0) return setError(GL_INVALID_VALUE);
+    // §2.11.1: width and height are clamped to GL_MAX_VIEWPORT_DIMS when specified.
     state_.viewport.x = x;
     state_.viewport.y = y;
-    state_.viewport.width = width;
-    state_.viewport.height = height;
+    state_.viewport.width = std::min(width, MaxViewportDim);
+    state_.viewport.height = std::min(height, MaxViewportDim);
     viewportSet_ = true;
 }
 
@@ -281,6 +283,7 @@ bool Context::isEnabled(GLenum cap) {
         case GL_COLOR_ARRAY: return arrays_.color.enabled;
         case GL_TEXTURE_COORD_ARRAY: return arrays_.texCoord.enabled;
         case GL_EDGE_FLAG_ARRAY: return arrays_.edgeFlag.enabled;
+        case GL_INDEX_ARRAY: return false;  // colour-index mode only: never enabled
         default: break;
     }
     if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + MaxLights)
@@ -332,14 +335,14 @@ void Context::blendFuncSeparate(GLenum srcRgb, GLenum dstRgb, GLenum srcAlpha, G
 
 void Context::blendColor(float r, float g, float b, float a) {
     if (!outside()) return;
-    state_.blend.constant = clamp(vec4(r, g, b, a), 0.0f, 1.0f);
+    state_.blend.constant = vec4(clamp01f(r), clamp01f(g), clamp01f(b), clamp01f(a));
 }
 
 void Context::alphaFunc(GLenum func, float ref) {
     if (!outside()) return;
     if (!toCompareFunc(func)) return setError(GL_INVALID_ENUM);
     alphaFunc_ = func;
-    alphaRef_ = std::clamp(ref, 0.0f, 1.0f);
+    alphaRef_ = clamp01f(ref);
 }
 
 void Context::hint(GLenum target, GLenum mode) {
@@ -380,12 +383,14 @@ void Context::shadeModel(GLenum mode) {
 void Context::lineWidth(float width) {
     if (!outside()) return;
     if (!(width > 0.0f)) return setError(GL_INVALID_VALUE);
+    lineWidth_ = width;  // queries return the value as given; drawing clamps (as Mesa does)
     state_.lineWidth = std::min(width, MaxLineWidth);
 }
 
 void Context::pointSize(float size) {
     if (!outside()) return;
     if (!(size > 0.0f)) return setError(GL_INVALID_VALUE);
+    pointSize_ = size;
     state_.pointSize = std::min(size, MaxPointSize);
 }
 

@@ -282,6 +282,7 @@ class Context {
     GLenum blendEq_ = GL_FUNC_ADD;
     GLenum polygonModeFront_ = GL_FILL, polygonModeBack_ = GL_FILL;
     GLenum shadeModel_ = GL_SMOOTH;
+    float lineWidth_ = 1.0f, pointSize_ = 1.0f;  ///< as specified (state_ holds them clamped)
     bool alphaTest_ = false;
     GLenum alphaFunc_ = GL_ALWAYS;
     float alphaRef_ = 0.0f;

@@ -94,8 +94,8 @@ std::optional<Context::StateValue> Context::queryState(GLenum pname) {
         case GL_FOG_END: return StateValue::real(fog_.end);
         case GL_FOG_COLOR: return StateValue::color(fog_.color);
         // Rasterization (table 6.12).
-        case GL_POINT_SIZE: return StateValue::real(s.pointSize);
-        case GL_LINE_WIDTH: return StateValue::real(s.lineWidth);
+        case GL_POINT_SIZE: return StateValue::real(pointSize_);
+        case GL_LINE_WIDTH: return StateValue::real(lineWidth_);
         case GL_CULL_FACE: return StateValue::boolean(cullEnabled_);
         case GL_CULL_FACE_MODE: return StateValue::integer(cullFace_);
         case GL_FRONT_FACE: return StateValue::integer(frontFace_);

@@ -335,7 +335,7 @@ TEST_F(GlTest, HugeAndNegativeViewportsDoNotCrash) {
 // GL 1.5 §2.11.1: "viewport width and height are clamped to implementation-dependent
 // maximums when specified", so GL_VIEWPORT reads back at most GL_MAX_VIEWPORT_DIMS.
 // DISABLED: Context::viewport (src/gl/context.cpp, the lead's) stores them unclamped.
-TEST_F(GlTest, DISABLED_ViewportDimensionsAreClampedWhenSpecified) {
+TEST_F(GlTest, ViewportDimensionsAreClampedWhenSpecified) {
     GLint maxDims[2] = {0, 0}, vp[4] = {0, 0, 0, 0};
     glGetIntegerv(GL_MAX_VIEWPORT_DIMS, maxDims);
     glViewport(0, 0, INT_MAX, INT_MAX);
