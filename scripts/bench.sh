@@ -31,14 +31,14 @@ done
 
 scripts/setup.sh
 scripts/fetch_assets.sh
+# Configure (also an existing folder: the benchmarks may be off there), then build only them.
 if [ -z "$build" ]; then
   build=build/release
-  [ -f "$build/build.ninja" ] || cmake --preset release >/dev/null
-  cmake --build --preset release --target bench_driver micro_bench
+  cmake --preset release -DSOFTGL_BUILD_BENCH=ON >/dev/null
 else
-  [ -f "$build/build.ninja" ] || cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
-  cmake --build "$build" --target bench_driver micro_bench
+  cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSOFTGL_BUILD_BENCH=ON >/dev/null
 fi
+cmake --build "$build" --target bench_driver micro_bench
 out=${out:-$build/bench/out}
 if [ -z "$doc" ]; then
   if [ $quick -eq 1 ]; then doc=$out/PERFORMANCE.md; else doc=docs/PERFORMANCE.md; fi
@@ -56,16 +56,20 @@ if [ $quick -eq 1 ]; then
   micro_time=0.01
 else
   sizes=(--size 1920x1080 --size 640x480)
-  meshes=(--mesh bunny-npm "$m/bunny_npm.off" 3 10 5
-          --mesh bunny "$m/bunny00.off" 2 5 5
-          --mesh sphere-1M sphere 1 1 5)
-  clear=(--clear 5 40 5)
-  frames_desc="bunny-npm 3 + 5 × 10, bunny 2 + 5 × 5, sphere-1M 1 + 5 × 1, clear 5 + 5 × 40"
+  meshes=(--mesh bunny-npm "$m/bunny_npm.off" 3 20 5
+          --mesh bunny "$m/bunny00.off" 2 8 5
+          --mesh sphere-1M sphere 1 2 5)
+  clear=(--clear 5 100 5)
+  frames_desc="bunny-npm 3 + 5 × 20, bunny 2 + 5 × 8, sphere-1M 1 + 5 × 2, clear 5 + 5 × 100"
   micro_time=0.2
 fi
 
 load_before=$(cut -d' ' -f1-3 /proc/loadavg)
 started=$(date +%s)
+# The 1-minute load every 15 s while the benchmark runs (other work on the machine).
+(while sleep 15; do cut -d' ' -f1 /proc/loadavg; done) > "$out/load.txt" &
+sampler=$!
+trap 'kill "$sampler" 2>/dev/null || true' EXIT
 status=0
 "$build/bench/bench_driver" --bin "$build/bench" --out "$out" --table "$out/table.md" \
   --threads 1,2 "${sizes[@]}" "${clear[@]}" "${meshes[@]}" || status=$?
@@ -73,6 +77,10 @@ export GLIBC_TUNABLES=glibc.malloc.trim_threshold=268435456
 SOFTGL_THREADS=1 "$build/bench/micro_bench" --benchmark_min_time=$micro_time \
   > "$out/micro.txt" 2> "$out/micro.err" || status=$?
 load_after=$(cut -d' ' -f1-3 /proc/loadavg)
+kill "$sampler" 2>/dev/null || true
+load_during=$(awk '{ s += $1; if ($1 > m) m = $1 } END {
+  if (NR) printf "mean %.1f, max %.1f over %d samples", s / NR, m, NR; else print "not sampled" }' \
+  "$out/load.txt")
 minutes=$(( ($(date +%s) - started + 59) / 60 ))
 
 cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2- | sed 's/^ *//')
@@ -91,7 +99,8 @@ run_kind=$([ $quick -eq 1 ] && echo "quick run" || echo "full run")
   echo "rather than editing this file. It took $minutes min."
   echo
   echo "- Machine: $cpu, $cores cores ($(nproc --all) online), $mem; $(uname -sr)."
-  echo "- Load average (1, 5, 15 min) before: $load_before; after: $load_after."
+  echo "- Load average (1, 5, 15 min) before: $load_before; after: $load_after; 1-min load"
+  echo "  during the run: $load_during (2 cores: above 2 the peers shared the CPUs)."
   echo "  **The machine is shared with other work and noisy**: compare numbers within one run"
   echo "  (the peers of a row ran back to back), not across runs."
   echo "- llvmpipe: Mesa $mesa (libosmesa6). Compiler: $cxx, release build (-O2)."
