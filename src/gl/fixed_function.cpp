@@ -10,20 +10,6 @@ namespace sgl::gl {
 
 namespace {
 
-bool compare(CompareFunc f, float a, float b) {
-    switch (f) {
-        case CompareFunc::Never: return false;
-        case CompareFunc::Less: return a < b;
-        case CompareFunc::Equal: return a == b;
-        case CompareFunc::LessEqual: return a <= b;
-        case CompareFunc::Greater: return a > b;
-        case CompareFunc::NotEqual: return a != b;
-        case CompareFunc::GreaterEqual: return a >= b;
-        case CompareFunc::Always: return true;
-    }
-    return true;
-}
-
 /// GL 1.5 §3.10 equations (3.24)-(3.26): the fog factor for eye distance c, clamped.
 float fogFactor(const FogState& f, float c) {
     float v = 1.0f;

@@ -39,20 +39,6 @@ int processQuad(const FragmentContext& ctx, FragmentQuad& quad, const double (&d
 uint32_t earlyDepthTest(const FragmentContext& ctx, int x, int y, uint32_t mask,
                         const double (&depth)[4], uint32_t (&keys)[4]);
 
-/// Evaluates `a OP b` for the depth test.
-inline bool compare(CompareFunc f, uint32_t a, uint32_t b) {
-    switch (f) {
-        case CompareFunc::Never: return false;
-        case CompareFunc::Less: return a < b;
-        case CompareFunc::Equal: return a == b;
-        case CompareFunc::LessEqual: return a <= b;
-        case CompareFunc::Greater: return a > b;
-        case CompareFunc::NotEqual: return a != b;
-        case CompareFunc::GreaterEqual: return a >= b;
-        case CompareFunc::Always: return true;
-    }
-    return false;
-}
 
 /// Blends one RGBA fragment (`src`, floats in [0, 1]) over `dst` (RGBA8), GL 4.6 §17.3.6.
 void blendPixel(const BlendState& b, const vec4& src, uint8_t* dst, const bool (&mask)[4]);

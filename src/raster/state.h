@@ -30,6 +30,22 @@ enum class IndexType : uint8_t { None, UInt8, UInt16, UInt32 };
 /// Comparison for the depth test: the fragment passes when `fragment OP stored` holds.
 enum class CompareFunc : uint8_t { Never, Less, Equal, LessEqual, Greater, NotEqual, GreaterEqual, Always };
 
+/// Evaluates `a OP b` (the depth test on keys, GL's alpha test on floats).
+template <typename T>
+constexpr bool compare(CompareFunc f, T a, T b) {
+    switch (f) {
+        case CompareFunc::Never: return false;
+        case CompareFunc::Less: return a < b;
+        case CompareFunc::Equal: return a == b;
+        case CompareFunc::LessEqual: return a <= b;
+        case CompareFunc::Greater: return a > b;
+        case CompareFunc::NotEqual: return a != b;
+        case CompareFunc::GreaterEqual: return a >= b;
+        case CompareFunc::Always: return true;
+    }
+    return false;
+}
+
 enum class CullMode : uint8_t { None, Front, Back, FrontAndBack };
 enum class FrontFace : uint8_t { CCW, CW };  ///< orientation in window coordinates (y up)
 enum class PolygonMode : uint8_t { Fill, Line, Point };
