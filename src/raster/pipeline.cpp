@@ -88,6 +88,7 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
                                       state.scissor.height));
     if (clip.empty()) return stats;
 
+    ThreadPool& pool = pool_ ? *pool_ : ThreadPool::shared();
     // Vertex processing: each element's slot in shaded_, InvalidSlot when out of range.
     uint32_t unwritten = 0;
     Topology topology = call.topology;
@@ -106,7 +107,7 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
             missing = primitiveCount(Topology::LineLoop, call.count) -
                       primitiveCount(Topology::LineStrip, valid);
         }
-        unwritten = shadeVertexRange(program, attribs, call.first, valid, layout.count, shaded_);
+        unwritten = shadeVertexRange(program, attribs, call.first, valid, layout.count, shaded_, pool);
         elements_.resize(valid);
         for (uint32_t i = 0; i < valid; ++i) elements_[i] = i;
     } else {
@@ -118,7 +119,7 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
             elements_[i] = index < attribs.vertexCount ? uint32_t(used.size()) : InvalidSlot;
             if (index < attribs.vertexCount) used.push_back(index);
         }
-        unwritten = shadeIndexedVertices(program, attribs, used, layout.count, shaded_);
+        unwritten = shadeIndexedVertices(program, attribs, used, layout.count, shaded_, pool);
         for (uint32_t& e : elements_)
             if (e != InvalidSlot) e = used[e];
     }

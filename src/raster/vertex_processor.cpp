@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "raster/vertex_processor.h"
 
+#include <algorithm>
+#include <atomic>
 #include <bit>
 #include <cmath>
 #include <limits>
@@ -49,17 +51,42 @@ uint8_t edgeFlagOf(const VertexAttribs& in, uint32_t index) {
 
 }  // namespace
 
+namespace {
+
+/// Vertices per parallel work item: large enough that scheduling costs nothing next to the
+/// shading, small enough to balance two to eight threads on a draw of a few thousand.
+constexpr uint32_t ShadeChunk = 2048;
+
+/// Shades slots [0, count) from vertex indices index(slot) on the pool's threads. Each slot
+/// is written by one thread only, so the result does not depend on the thread count.
+template <typename IndexOf>
+uint32_t shadeSlots(const Program& program, const VertexAttribs& in, uint32_t count,
+                    int varyingCount, ShadedVertices& out, ThreadPool& pool, IndexOf index) {
+    std::atomic<uint32_t> bad{0};
+    const uint32_t chunks = (count + ShadeChunk - 1) / ShadeChunk;
+    pool.parallelFor(chunks, [&](uint32_t c) {
+        uint32_t unwritten = 0;
+        const uint32_t end = std::min(count, (c + 1) * ShadeChunk);
+        for (uint32_t slot = c * ShadeChunk; slot < end; ++slot) {
+            const Shaded r = shadeOne(program, in, index(slot), varyingCount, out.at(slot));
+            out.valid[slot] = r == Shaded::Ok ? 1 : 0;
+            unwritten += r == Shaded::Unwritten ? 1 : 0;
+        }
+        bad.fetch_add(unwritten, std::memory_order_relaxed);
+    });
+    return bad.load();
+}
+
+}  // namespace
+
 uint32_t shadeVertexRange(const Program& program, const VertexAttribs& in, uint32_t first,
-                          uint32_t count, int varyingCount, ShadedVertices& out) {
+                          uint32_t count, int varyingCount, ShadedVertices& out,
+                          ThreadPool& pool) {
     out.stride = ShadedVertices::VaryingOffset + varyingCount;
     out.data.resize(size_t(count) * size_t(out.stride));
     out.valid.assign(count, 0);
-    uint32_t bad = 0;
-    for (uint32_t i = 0; i < count; ++i) {
-        const Shaded r = shadeOne(program, in, first + i, varyingCount, out.at(i));
-        out.valid[i] = r == Shaded::Ok ? 1 : 0;
-        bad += r == Shaded::Unwritten ? 1 : 0;
-    }
+    const uint32_t bad = shadeSlots(program, in, count, varyingCount, out, pool,
+                                    [first](uint32_t slot) { return first + slot; });
     out.edge.clear();
     if (hasEdgeFlags(in)) {
         out.edge.resize(count);
@@ -70,19 +97,19 @@ uint32_t shadeVertexRange(const Program& program, const VertexAttribs& in, uint3
 
 uint32_t shadeIndexedVertices(const Program& program, const VertexAttribs& in,
                               std::vector<uint32_t>& indices, int varyingCount,
-                              ShadedVertices& out) {
+                              ShadedVertices& out, ThreadPool& pool) {
     out.stride = ShadedVertices::VaryingOffset + varyingCount;
     out.data.clear();
     out.valid.clear();
     out.edge.clear();
-    const bool edges = hasEdgeFlags(in);
+    if (indices.empty()) return 0;
     uint32_t lo = std::numeric_limits<uint32_t>::max(), hi = 0;
     for (uint32_t i : indices) {
         lo = std::min(lo, i);
         hi = std::max(hi, i);
     }
-    if (indices.empty()) return 0;
-    // Map index -> slot. A dense table when the index range is compact (the usual case),
+    // Pass 1 (sequential): give each unique index a slot in order of first use and rewrite
+    // the indices to slots. A dense table when the index range is compact (the usual case),
     // a hash map otherwise, so sparse indices cost memory proportional to the draw.
     const uint64_t range = uint64_t(hi) - lo + 1;
     const bool dense = range <= 4 * uint64_t(indices.size()) + 1024;
@@ -90,7 +117,7 @@ uint32_t shadeIndexedVertices(const Program& program, const VertexAttribs& in,
     std::vector<uint32_t> table;
     std::unordered_map<uint32_t, uint32_t> map;
     if (dense) table.assign(size_t(range), Unset);
-    uint32_t bad = 0, slots = 0;
+    std::vector<uint32_t> vertexOfSlot;
     for (uint32_t& index : indices) {
         uint32_t* slot;
         if (dense) {
@@ -100,14 +127,20 @@ uint32_t shadeIndexedVertices(const Program& program, const VertexAttribs& in,
             slot = &it->second;
         }
         if (*slot == Unset) {
-            *slot = slots++;
-            out.data.resize(size_t(slots) * size_t(out.stride));
-            const Shaded r = shadeOne(program, in, index, varyingCount, out.at(*slot));
-            out.valid.push_back(r == Shaded::Ok ? 1 : 0);
-            if (edges) out.edge.push_back(edgeFlagOf(in, index));
-            bad += r == Shaded::Unwritten ? 1 : 0;
+            *slot = uint32_t(vertexOfSlot.size());
+            vertexOfSlot.push_back(index);
         }
         index = *slot;
+    }
+    // Pass 2 (parallel): shade the unique vertices.
+    const uint32_t slots = uint32_t(vertexOfSlot.size());
+    out.data.resize(size_t(slots) * size_t(out.stride));
+    out.valid.assign(slots, 0);
+    const uint32_t bad = shadeSlots(program, in, slots, varyingCount, out, pool,
+                                    [&](uint32_t slot) { return vertexOfSlot[slot]; });
+    if (hasEdgeFlags(in)) {
+        out.edge.resize(slots);
+        for (uint32_t s = 0; s < slots; ++s) out.edge[s] = edgeFlagOf(in, vertexOfSlot[s]);
     }
     return bad;
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "shader/shader.h"
+#include "util/thread_pool.h"
 
 namespace sgl {
 
@@ -26,15 +27,17 @@ struct ShadedVertices {
     float* at(uint32_t slot) { return data.data() + size_t(slot) * size_t(stride); }
 };
 
-/// Shades vertices [first, first + count) into slots 0..count-1. Returns the number of
+/// Shades vertices [first, first + count) into slots 0..count-1, on the pool's threads
+/// (Program::vertex is const and thread-safe by contract). Returns the number of
 /// vertices that left gl_Position unwritten (they are marked invalid).
 uint32_t shadeVertexRange(const Program& program, const VertexAttribs& in, uint32_t first,
-                          uint32_t count, int varyingCount, ShadedVertices& out);
+                          uint32_t count, int varyingCount, ShadedVertices& out,
+                          ThreadPool& pool);
 
 /// Shades the vertices named by `indices` (already bounds-checked, each < vertexCount) and
 /// rewrites each index to its slot in `out`. Each unique vertex is shaded once per call.
 uint32_t shadeIndexedVertices(const Program& program, const VertexAttribs& in,
                               std::vector<uint32_t>& indices, int varyingCount,
-                              ShadedVertices& out);
+                              ShadedVertices& out, ThreadPool& pool);
 
 }  // namespace sgl

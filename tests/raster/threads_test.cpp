@@ -57,6 +57,26 @@ Rendered render(ThreadPool& pool) {
             out.stats.clippedAway += s->clippedAway;
         }
     }
+    // An indexed draw over more vertices than one shading work item (vertex_processor.cpp),
+    // so vertex shading itself is split between the threads.
+    {
+        std::vector<vec4> pos, col;
+        for (int i = 0; i < 9000; ++i) {
+            pos.push_back(vec4(u(rng), u(rng), u(rng) * 0.9f, 1.0f));
+            col.push_back(vec4(c(rng), c(rng), c(rng), 0.5f));
+        }
+        std::uniform_int_distribution<uint32_t> pick(0, 8999);
+        std::vector<uint32_t> idx;
+        for (int i = 0; i < 3 * 4000; ++i) idx.push_back(pick(rng));
+        st.depthTest = true;
+        DrawCall dc;
+        dc.count = uint32_t(idx.size());
+        dc.indexType = IndexType::UInt32;
+        dc.indices = idx.data();
+        const Result<DrawStats> s = r.draw(fb, st, prog, harness::makeAttribs(pos, &col), dc);
+        EXPECT_TRUE(s.ok());
+        if (s.ok()) out.stats.fragments += s->fragments;
+    }
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x) {
             const uint8_t* p = fb.color(x, y);
