@@ -18,8 +18,10 @@ namespace sgl {
 namespace {
 
 constexpr uint32_t InvalidSlot = std::numeric_limits<uint32_t>::max();
-/// Primitives set up before the bins are rasterized and the batch memory reused.
+/// Assembled primitives set up before the bins are rasterized and the batch memory reused.
 constexpr size_t BatchPrimitives = 1 << 15;
+/// Assembled primitives per front-end work item: 8 per batch, enough to balance 2-8 threads.
+constexpr size_t ChunkPrimitives = 1 << 12;
 
 uint32_t readIndex(IndexType t, const void* p, size_t i) {
     switch (t) {
@@ -49,6 +51,7 @@ struct Renderer::Batch {
     PixelRect clip;
     int varyings;
     bool deferAll;  ///< painter's mode: keep everything until the end of the draw
+    float lineWidth;
 };
 
 Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
@@ -137,11 +140,7 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
     b.clip = clip;
     b.varyings = layout.count;
     b.deferAll = state.painterSort;
-    binner_.resize(fb.width(), fb.height());
-    arena_.reset();
-    triangles_.clear();
-    lines_.clear();
-    points_.clear();
+    b.lineWidth = state.lineWidth;
 
     // Clip outcodes once per shaded vertex, not once per primitive that uses it.
     const size_t slots = shaded_.valid.size();
@@ -150,39 +149,36 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
         outcodes_[i] = shaded_.valid[i] ? b.planes.outcode(shaded_.at(uint32_t(i))) : 0;
 
     const int nv = verticesPerPrimitive(topology);
-    const float lineWidth = state.lineWidth;
     // GL edge flags apply to independent triangles, quads and polygons (GL 1.5 §2.6.2).
     const bool vertexEdgeFlags = !shaded_.edge.empty() &&
                                  (topology == Topology::Triangles || topology == Topology::Quads ||
                                   topology == Topology::Polygon);
-    for (const AssembledPrimitive& p : primitives_) {
-        bool ok = true;
-        for (int i = 0; i < nv; ++i)
-            ok = ok && p.v[i] != InvalidSlot && shaded_.valid[p.v[i]];
-        if (!ok) {
-            ++stats.invalid;
-            continue;
-        }
-        const float* v[3] = {shaded_.at(p.v[0]), nv > 1 ? shaded_.at(p.v[1]) : nullptr,
-                             nv > 2 ? shaded_.at(p.v[2]) : nullptr};
-        const float* pv = shaded_.at(p.provoking);
-        if (nv == 3) {
-            const float* const tri[3] = {v[0], v[1], v[2]};
-            uint8_t edges = p.edges;
-            if (vertexEdgeFlags)
-                for (int i = 0; i < 3; ++i)
-                    if (!shaded_.edge[p.v[i]]) edges &= uint8_t(~(1u << i));
-            const uint32_t codes[3] = {outcodes_[p.v[0]], outcodes_[p.v[1]], outcodes_[p.v[2]]};
-            emitTriangle(tri, codes, pv, edges, b, stats);
-        } else if (nv == 2) {
-            emitLine(v[0], v[1], pv, lineWidth, 0.0, true, b, stats);
-        } else {
-            emitPoint(v[0], 0.0, true, b, stats);
-        }
-        if (!b.deferAll && triangles_.size() + lines_.size() + points_.size() >= BatchPrimitives)
-            flush(b, stats);
+    // The front end in batches: each batch's primitives are clipped and set up in parallel
+    // chunks, each chunk bins its own commands, then the tiles are rasterized replaying the
+    // chunks in order. Painter's mode keeps the whole draw in one chunk, sorted.
+    const size_t n = primitives_.size();
+    for (size_t begin = 0; begin < n;) {
+        const size_t end = b.deferAll ? n : std::min(n, begin + BatchPrimitives);
+        const uint32_t count =
+            b.deferAll ? 1u : uint32_t((end - begin + ChunkPrimitives - 1) / ChunkPrimitives);
+        while (chunks_.size() < count) chunks_.push_back(std::make_unique<Chunk>());
+        pool.parallelFor(count, [&](uint32_t c) {
+            Chunk& k = *chunks_[c];
+            k.triangles.clear();
+            k.lines.clear();
+            k.points.clear();
+            k.order.clear();
+            k.arena.reset();
+            k.stats = DrawStats{};
+            const size_t first = b.deferAll ? begin : begin + size_t(c) * ChunkPrimitives;
+            const size_t last = b.deferAll ? end : std::min(end, first + ChunkPrimitives);
+            for (size_t i = first; i < last; ++i) setupPrimitive(primitives_[i], nv, vertexEdgeFlags, b, k);
+            k.binner.resize(fb.width(), fb.height());
+            binChunk(k, b.deferAll);
+        });
+        rasterizeChunks(b, count, stats);
+        begin = end;
     }
-    flush(b, stats);
 
     if (unwritten > 0)
         return Error(stringPrintf("vertex shader left gl_Position unset for %u "
@@ -191,8 +187,35 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
     return stats;
 }
 
+void Renderer::setupPrimitive(const AssembledPrimitive& p, int nv, bool vertexEdgeFlags,
+                              Batch& b, Chunk& k) {
+    bool ok = true;
+    for (int i = 0; i < nv; ++i) ok = ok && p.v[i] != InvalidSlot && shaded_.valid[p.v[i]];
+    if (!ok) {
+        ++k.stats.invalid;
+        return;
+    }
+    const float* v[3] = {shaded_.at(p.v[0]), nv > 1 ? shaded_.at(p.v[1]) : nullptr,
+                         nv > 2 ? shaded_.at(p.v[2]) : nullptr};
+    const float* pv = shaded_.at(p.provoking);
+    if (nv == 3) {
+        const float* const tri[3] = {v[0], v[1], v[2]};
+        uint8_t edges = p.edges;
+        if (vertexEdgeFlags)
+            for (int i = 0; i < 3; ++i)
+                if (!shaded_.edge[p.v[i]]) edges &= uint8_t(~(1u << i));
+        const uint32_t codes[3] = {outcodes_[p.v[0]], outcodes_[p.v[1]], outcodes_[p.v[2]]};
+        emitTriangle(tri, codes, pv, edges, b, k);
+    } else if (nv == 2) {
+        emitLine(v[0], v[1], pv, b.lineWidth, 0.0, true, b, k);
+    } else {
+        emitPoint(v[0], 0.0, true, b, k);
+    }
+}
+
 void Renderer::emitTriangle(const float* const (&v)[3], const uint32_t (&codes)[3],
-                            const float* provoking, uint8_t edges, Batch& b, DrawStats& stats) {
+                            const float* provoking, uint8_t edges, Batch& b, Chunk& k) {
+    DrawStats& stats = k.stats;
     const PipelineState& st = *b.state;
     // Clip: trivially reject when all three are outside one plane, accept when none is out.
     const uint32_t c0 = codes[0], c1 = codes[1], c2 = codes[2];
@@ -207,7 +230,7 @@ void Renderer::emitTriangle(const float* const (&v)[3], const uint32_t (&codes)[
         poly.v[1] = v[1];
         poly.v[2] = v[2];
     } else {
-        clipTriangle(b.planes, v[0], v[1], v[2], c0 | c1 | c2, b.varyings, arena_, poly);
+        clipTriangle(b.planes, v[0], v[1], v[2], c0 | c1 | c2, b.varyings, k.arena, poly);
         if (poly.count < 3) {
             ++stats.clippedAway;
             return;
@@ -250,8 +273,8 @@ void Renderer::emitTriangle(const float* const (&v)[3], const uint32_t (&codes)[
             t.frontFacing = front;
             if (offsetOn)
                 t.depthOffset = polygonOffset(t, st.polygonOffset, b.frag.framebuffer->depthFormat());
-            triangles_.push_back(t);
-            order_.push_back(makeCommand(CommandKind::Triangle, uint32_t(triangles_.size() - 1)));
+            k.triangles.push_back(t);
+            k.order.push_back(makeCommand(CommandKind::Triangle, uint32_t(k.triangles.size() - 1)));
         }
         return;
     }
@@ -273,19 +296,19 @@ void Renderer::emitTriangle(const float* const (&v)[3], const uint32_t (&codes)[
     if (mode == PolygonMode::Line) {
         for (int i = 0; i < 3; ++i)
             if (edges & (1u << i))
-                emitLine(v[i], v[(i + 1) % 3], provoking, st.lineWidth, offset, front, b, stats);
+                emitLine(v[i], v[(i + 1) % 3], provoking, st.lineWidth, offset, front, b, k);
     } else {
         for (int i = 0; i < 3; ++i)
-            if (edges & (1u << i)) emitPoint(v[i], offset, front, b, stats);
+            if (edges & (1u << i)) emitPoint(v[i], offset, front, b, k);
     }
 }
 
 void Renderer::emitLine(const float* a, const float* c, const float* provoking, float width,
-                        double depthOffset, bool frontFacing, Batch& b, DrawStats& stats) {
+                        double depthOffset, bool frontFacing, Batch& b, Chunk& k) {
     const float* e0;
     const float* e1;
-    if (!clipLine(b.planes, a, c, b.varyings, arena_, e0, e1)) {
-        ++stats.clippedAway;
+    if (!clipLine(b.planes, a, c, b.varyings, k.arena, e0, e1)) {
+        ++k.stats.clippedAway;
         return;
     }
     const WindowVertex w[2] = {b.window.apply(e0), b.window.apply(e1)};
@@ -294,14 +317,14 @@ void Renderer::emitLine(const float* a, const float* c, const float* provoking, 
     if (!setupLine(w, ends, provoking, width, b.clip, l)) return;
     l.depthOffset = depthOffset;
     l.frontFacing = frontFacing;
-    lines_.push_back(l);
-    order_.push_back(makeCommand(CommandKind::Line, uint32_t(lines_.size() - 1)));
+    k.lines.push_back(l);
+    k.order.push_back(makeCommand(CommandKind::Line, uint32_t(k.lines.size() - 1)));
 }
 
 void Renderer::emitPoint(const float* v, double depthOffset, bool frontFacing, Batch& b,
-                         DrawStats& stats) {
+                         Chunk& k) {
     if (!pointInside(v, b.state->clipDepth)) {
-        ++stats.clippedAway;
+        ++k.stats.clippedAway;
         return;
     }
     const float size =
@@ -311,74 +334,79 @@ void Renderer::emitPoint(const float* v, double depthOffset, bool frontFacing, B
     if (!setupPoint(b.window.apply(v), v, size, b.clip, p)) return;
     p.depthOffset = depthOffset;
     p.frontFacing = frontFacing;
-    points_.push_back(p);
-    order_.push_back(makeCommand(CommandKind::Point, uint32_t(points_.size() - 1)));
+    k.points.push_back(p);
+    k.order.push_back(makeCommand(CommandKind::Point, uint32_t(k.points.size() - 1)));
 }
 
-void Renderer::flush(Batch& b, DrawStats& stats) {
-    if (b.state->painterSort) {
+void Renderer::binChunk(Chunk& k, bool painterSort) {
+    if (painterSort) {
         // Farthest first by mean window depth (the "depth" of a polygon in the painter's
         // algorithm); a stable sort keeps submission order among equal depths.
         auto key = [&](uint32_t c) {
             const uint32_t i = commandIndex(c);
             switch (commandKind(c)) {
                 case CommandKind::Triangle: {
-                    const TriangleSetup& t = triangles_[i];
+                    const TriangleSetup& t = k.triangles[i];
                     return (t.z[0] + t.z[1] + t.z[2]) / 3.0;
                 }
-                case CommandKind::Line: return (lines_[i].z[0] + lines_[i].z[1]) * 0.5;
-                case CommandKind::Point: return points_[i].z;
+                case CommandKind::Line: return (k.lines[i].z[0] + k.lines[i].z[1]) * 0.5;
+                case CommandKind::Point: return k.points[i].z;
             }
             return 0.0;
         };
-        std::stable_sort(order_.begin(), order_.end(),
+        std::stable_sort(k.order.begin(), k.order.end(),
                          [&](uint32_t x, uint32_t y) { return key(x) > key(y); });
     }
-    for (uint32_t c : order_) {
+    for (uint32_t c : k.order) {
         const uint32_t i = commandIndex(c);
         switch (commandKind(c)) {
-            case CommandKind::Triangle: binner_.bin(c, triangles_[i].bounds); break;
-            case CommandKind::Line: binner_.bin(c, lines_[i].bounds); break;
-            case CommandKind::Point: binner_.bin(c, points_[i].bounds); break;
+            case CommandKind::Triangle: k.binner.bin(c, k.triangles[i].bounds); break;
+            case CommandKind::Line: k.binner.bin(c, k.lines[i].bounds); break;
+            case CommandKind::Point: k.binner.bin(c, k.points[i].bounds); break;
         }
     }
-    // Rasterize tile by tile: each tile replays its commands in submission order. Tiles never
-    // share pixels and the fragment stage only reads shared state, so the tiles run on the
-    // pool's threads in any order with the same result as one thread (issue #5); the
-    // fragment count is a sum, the same whatever the order.
-    const int tilesX = binner_.tilesX();
-    const uint32_t tiles = uint32_t(tilesX) * uint32_t(binner_.tilesY());
+}
+
+void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats) {
+    // Rasterize tile by tile: each tile replays the chunks in order and each chunk's commands
+    // in submission order. Tiles never share pixels and the fragment stage only reads shared
+    // state, so the tiles run on the pool's threads in any order with the same result as one
+    // thread (issue #5); the fragment count is a sum, the same whatever the order.
+    const Binner& layout = chunks_[0]->binner;
+    const int tilesX = layout.tilesX();
+    const uint32_t tiles = uint32_t(tilesX) * uint32_t(layout.tilesY());
     std::atomic<uint64_t> fragments{0};
     ThreadPool& pool = pool_ ? *pool_ : ThreadPool::shared();
     pool.parallelFor(tiles, [&](uint32_t t) {
         const int tx = int(t % uint32_t(tilesX)), ty = int(t / uint32_t(tilesX));
-        const std::vector<uint32_t>& commands = binner_.tile(tx, ty);
-        if (commands.empty()) return;
-        const PixelRect rect = binner_.tileRect(tx, ty);
+        const PixelRect rect = layout.tileRect(tx, ty);
         uint64_t written = 0;
-        for (uint32_t c : commands) {
-            const uint32_t i = commandIndex(c);
-            switch (commandKind(c)) {
-                case CommandKind::Triangle:
-                    written += uint64_t(rasterizeTriangle(b.frag, triangles_[i], rect));
-                    break;
-                case CommandKind::Line:
-                    written += uint64_t(rasterizeLine(b.frag, lines_[i], rect));
-                    break;
-                case CommandKind::Point:
-                    written += uint64_t(rasterizePoint(b.frag, points_[i], rect));
-                    break;
+        for (uint32_t ci = 0; ci < n; ++ci) {
+            const Chunk& k = *chunks_[ci];
+            for (uint32_t c : k.binner.tile(tx, ty)) {
+                const uint32_t i = commandIndex(c);
+                switch (commandKind(c)) {
+                    case CommandKind::Triangle:
+                        written += uint64_t(rasterizeTriangle(b.frag, k.triangles[i], rect));
+                        break;
+                    case CommandKind::Line:
+                        written += uint64_t(rasterizeLine(b.frag, k.lines[i], rect));
+                        break;
+                    case CommandKind::Point:
+                        written += uint64_t(rasterizePoint(b.frag, k.points[i], rect));
+                        break;
+                }
             }
         }
         fragments.fetch_add(written, std::memory_order_relaxed);
     });
     stats.fragments += fragments.load();
-    binner_.clear();
-    order_.clear();
-    triangles_.clear();
-    lines_.clear();
-    points_.clear();
-    arena_.reset();
+    for (uint32_t ci = 0; ci < n; ++ci) {
+        const DrawStats& s = chunks_[ci]->stats;
+        stats.invalid += s.invalid;
+        stats.culled += s.culled;
+        stats.clippedAway += s.clippedAway;
+    }
 }
 
 }  // namespace sgl

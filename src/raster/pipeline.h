@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 #include "raster/binner.h"
@@ -54,25 +55,37 @@ public:
 
 private:
     struct Batch;
+    /// One work item of the parallel front end: the set-up primitives of a run of
+    /// consecutive assembled primitives, their commands in submission order, the clipped
+    /// vertices they point into, their own tile bins and statistics. Chunks are replayed in
+    /// order within each tile, so the result is that of one sequential pass.
+    struct Chunk {
+        std::vector<TriangleSetup> triangles;
+        std::vector<LineSetup> lines;
+        std::vector<PointSetup> points;
+        std::vector<uint32_t> order;
+        Arena arena;
+        Binner binner;
+        DrawStats stats;
+    };
+    void setupPrimitive(const AssembledPrimitive& p, int nv, bool vertexEdgeFlags, Batch& b,
+                        Chunk& k);
     void emitTriangle(const float* const (&v)[3], const uint32_t (&codes)[3],
-                      const float* provoking, uint8_t edges, Batch& b, DrawStats& stats);
+                      const float* provoking, uint8_t edges, Batch& b, Chunk& k);
     void emitLine(const float* a, const float* b, const float* provoking, float width,
-                  double depthOffset, bool frontFacing, Batch& batch, DrawStats& stats);
-    void emitPoint(const float* v, double depthOffset, bool frontFacing, Batch& batch,
-                   DrawStats& stats);
-    void flush(Batch& b, DrawStats& stats);
+                  double depthOffset, bool frontFacing, Batch& batch, Chunk& k);
+    void emitPoint(const float* v, double depthOffset, bool frontFacing, Batch& batch, Chunk& k);
+    /// Bins a chunk's commands (painter's mode sorts them farthest first before).
+    void binChunk(Chunk& k, bool painterSort);
+    /// Rasterizes chunks [0, n) tile by tile on the pool, then sums their statistics.
+    void rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats);
 
     ThreadPool* pool_ = nullptr;
     ShadedVertices shaded_;
     std::vector<uint32_t> outcodes_;  ///< per shaded slot, ClipPlanes::outcode
     std::vector<uint32_t> elements_;
     std::vector<AssembledPrimitive> primitives_;
-    std::vector<TriangleSetup> triangles_;
-    std::vector<LineSetup> lines_;
-    std::vector<PointSetup> points_;
-    std::vector<uint32_t> order_;  ///< painter's mode: commands sorted before binning
-    Arena arena_;
-    Binner binner_;
+    std::vector<std::unique_ptr<Chunk>> chunks_;
 };
 
 }  // namespace sgl
