@@ -33,6 +33,12 @@
 
 namespace {
 
+/// Stage benchmarks measure one thread (whole-draw benchmarks use the shared pool).
+sgl::ThreadPool& singleThread() {
+    static sgl::ThreadPool pool(1);
+    return pool;
+}
+
 using namespace sgl;
 
 mat4 toMat4(const float m[16]) {
@@ -86,7 +92,7 @@ struct FrontEnd {
     FrontEnd(const Program& prog, int w, int h) : clip{0, 0, w - 1, h - 1} {
         const BenchMesh& m = sphere();
         slots.assign(m.triangles, m.triangles + 3 * size_t(m.triangle_count));
-        shadeIndexedVertices(prog, attribsOf(m), slots, prog.layout().count, shaded);
+        shadeIndexedVertices(prog, attribsOf(m), slots, prog.layout().count, shaded, singleThread());
         const WindowTransform wt = WindowTransform::from({0, 0, w, h}, ClipDepth::NegativeOneToOne);
         for (size_t t = 0; t < slots.size(); t += 3) {
             const float* const v[3] = {shaded.at(slots[t]), shaded.at(slots[t + 1]),
@@ -110,7 +116,7 @@ void BM_Transform(benchmark::State& st) {
     ShadedVertices out;
     for (auto _ : st) {
         work = indices;  // rewritten to slots by the call (a copy: ~1% of the time)
-        shadeIndexedVertices(prog, va, work, prog.layout().count, out);
+        shadeIndexedVertices(prog, va, work, prog.layout().count, out, singleThread());
         benchmark::DoNotOptimize(out.data.data());
     }
     st.counters["vertices/s"] = benchmark::Counter(double(m.vertex_count) * double(st.iterations()),
@@ -126,7 +132,7 @@ void BM_Clip(benchmark::State& st) {
     const BenchMesh& m = sphere();
     std::vector<uint32_t> slots(m.triangles, m.triangles + 3 * size_t(m.triangle_count));
     ShadedVertices shaded;
-    shadeIndexedVertices(prog, attribsOf(m), slots, 0, shaded);
+    shadeIndexedVertices(prog, attribsOf(m), slots, 0, shaded, singleThread());
     const ClipPlanes planes = ClipPlanes::forViewport({0, 0, w, h}, ClipDepth::NegativeOneToOne);
     struct Crossing {
         const float* v[3];

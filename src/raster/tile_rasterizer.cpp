@@ -32,17 +32,21 @@ void interpolate(const VaryingLayout& layout, const float* const* vertex, const 
             case Interpolation::Flat:
                 for (int i = 0; i < 4; ++i) quad.varyings[v][i] = provoking[k];
                 break;
+            // v0 + sum_j w_j (v_j - v0) rather than sum_j w_j v_j: the weights need not sum to
+            // exactly 1 in float, and a value equal at every vertex (a glColor held over a
+            // primitive) must come out exactly, as llvmpipe's plane a0 + dadx x + dady y does;
+            // 0.9 * 255 = 229.5 would otherwise round to 229 or 230 by pixel.
             case Interpolation::Smooth:
                 for (int i = 0; i < 4; ++i) {
-                    float s = 0.0f;
-                    for (int j = 0; j < N; ++j) s += persp[j][i] * vertex[j][k];
+                    float s = vertex[0][k];
+                    for (int j = 1; j < N; ++j) s += persp[j][i] * (vertex[j][k] - vertex[0][k]);
                     quad.varyings[v][i] = s;
                 }
                 break;
             case Interpolation::NoPerspective:
                 for (int i = 0; i < 4; ++i) {
-                    float s = 0.0f;
-                    for (int j = 0; j < N; ++j) s += linear[j][i] * vertex[j][k];
+                    float s = vertex[0][k];
+                    for (int j = 1; j < N; ++j) s += linear[j][i] * (vertex[j][k] - vertex[0][k]);
                     quad.varyings[v][i] = s;
                 }
                 break;
