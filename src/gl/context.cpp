@@ -504,6 +504,34 @@ void Context::vertex(float x, float y, float z, float w) {
     // Outside glBegin/glEnd a vertex has no effect (GL 1.5 §2.6.3: undefined; we ignore it).
     if (!primitive_) return;
     vertices_.push_back({{x, y, z, w}, color_, normal_, edgeFlag_ ? 1.0f : 0.0f, texCoord_});
+    if (vertices_.size() >= ImmediateBatchVertices) drawImmediatePart();
+}
+
+void Context::drawImmediatePart() {
+    // A long glBegin/glEnd is drawn in parts, so memory stays bounded and the vertices are
+    // still in cache when drawn. A part ends on a primitive boundary and strips carry their
+    // last vertices over (with an even count of triangles drawn, so the winding parity of the
+    // strip is unchanged): the image is that of one draw. Loops, fans and polygons need their
+    // first vertex to the end and are drawn whole at glEnd.
+    const GLenum mode = *primitive_;
+    size_t draw = 0, keep = 0;
+    const size_t n = vertices_.size();
+    switch (mode) {
+        case GL_POINTS: draw = n; break;
+        case GL_LINES: draw = n - n % 2; break;
+        case GL_TRIANGLES: draw = n - n % 3; break;
+        case GL_QUADS: draw = n - n % 4; break;
+        case GL_LINE_STRIP: draw = n, keep = 1; break;
+        case GL_TRIANGLE_STRIP:
+        case GL_QUAD_STRIP:
+            if (n % 2 != 0) return;  // wait for the next vertex to keep the parity
+            draw = n, keep = 2;
+            break;
+        default: return;
+    }
+    const std::vector<ImmediateVertex> part(vertices_.begin(), vertices_.begin() + long(draw));
+    drawVertices(mode, part, {true, true, true, true});
+    vertices_.erase(vertices_.begin(), vertices_.begin() + long(draw - keep));
 }
 
 void Context::color(float r, float g, float b, float a) {
@@ -605,6 +633,11 @@ void Context::draw(GLenum mode, VertexAttribs& attribs, const DrawCall& callIn) 
 void Context::drawRecorded(GLenum mode, const std::vector<ImmediateVertex>& v,
                            RecordedArrays has) {
     if (!outside()) return;
+    drawVertices(mode, v, has);
+}
+
+void Context::drawVertices(GLenum mode, const std::vector<ImmediateVertex>& v,
+                           RecordedArrays has) {
     if (v.empty()) return;
     VertexAttribs attribs;
     attribs.vertexCount = uint32_t(v.size());
@@ -627,7 +660,7 @@ void Context::end() {
     const GLenum mode = *primitive_;
     primitive_.reset();
     // Every vertex carries all current attributes, so all come from the vertex array.
-    drawRecorded(mode, vertices_, {true, true, true, true});
+    drawVertices(mode, vertices_, {true, true, true, true});
     vertices_.clear();
 }
 

@@ -53,6 +53,9 @@ class MatrixStack {
 constexpr int MaxModelviewStackDepth = 32;
 constexpr int MaxProjectionStackDepth = 4;
 constexpr int MaxTextureStackDepth = 4;
+/// Vertices after which a glBegin/glEnd of independent primitives or strips is drawn in
+/// part (a multiple of 2, 3 and 4).
+constexpr size_t ImmediateBatchVertices = 12288;
 /// GL_MAX_LIST_NESTING (GL 1.5 minimum 64).
 constexpr int MaxListNesting = 64;
 /// GL_MAX_ATTRIB_STACK_DEPTH and GL_MAX_CLIENT_ATTRIB_STACK_DEPTH (GL 1.5 minimums: 16).
@@ -240,6 +243,10 @@ class Context {
     /// Draws `call` over `attribs` (attributes at the builtin locations) with the
     /// fixed-function program of the current state.
     void draw(GLenum mode, VertexAttribs& attribs, const DrawCall& call);
+    /// Draws ImmediateVertex records (drawRecorded without the glBegin/glEnd check).
+    void drawVertices(GLenum mode, const std::vector<ImmediateVertex>& v, RecordedArrays has);
+    /// Draws the complete primitives of a long glBegin/glEnd so far (context.cpp).
+    void drawImmediatePart();
     /// Fills `attribs` from the enabled client arrays; false when nothing can be drawn (no
     /// vertex array, unless !requireVertex, or a mapped source buffer). `vertexCount` bounds
     /// the indices the draw may use; buffer-backed arrays lower it to what their store holds.

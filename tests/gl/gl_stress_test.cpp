@@ -137,6 +137,52 @@ TEST_F(GlStress, MillionVerticesInADisplayList) {
     EXPECT_FALSE(glIsList(list));
 }
 
+// A glBegin/glEnd longer than one part (Context::drawImmediatePart, 12288 vertices) gives
+// the image of one draw: the same vertices through glDrawArrays, a single draw, must give the
+// same pixels for every primitive type, strips (carried over, winding parity kept) and fans
+// (drawn whole) included. Additive blending makes a pixel drawn twice or not at all show.
+TEST_F(GlStress, LongImmediatePrimitivesMatchOneArrayDraw) {
+    constexpr int N = 40001;  // odd, and more than three parts
+    std::vector<GLfloat> xy, rgb;
+    for (int i = 0; i < N; ++i) {
+        // A zigzag band that winds around the framebuffer, with small varied triangles.
+        const double t = double(i) / N;
+        const double x = 4 + (Size - 8) * (0.5 + 0.45 * std::sin(37.0 * t));
+        const double y = 4 + (Size - 8) * (0.5 + 0.45 * std::cos(23.0 * t)) + (i % 2) * 2.5;
+        xy.push_back(GLfloat(x));
+        xy.push_back(GLfloat(y));
+        rgb.push_back(GLfloat((i * 7) % 13) / 255.0f);
+        rgb.push_back(GLfloat((i * 3) % 11) / 255.0f);
+        rgb.push_back(GLfloat(i % 5) / 255.0f);
+    }
+    for (GLenum mode : {GLenum(GL_TRIANGLE_STRIP), GLenum(GL_QUAD_STRIP), GLenum(GL_LINE_STRIP),
+                        GLenum(GL_TRIANGLES), GLenum(GL_QUADS), GLenum(GL_LINES),
+                        GLenum(GL_POINTS), GLenum(GL_TRIANGLE_FAN)}) {
+        SCOPED_TRACE(mode);
+        glClear(GL_COLOR_BUFFER_BIT);
+        glBegin(mode);
+        for (int i = 0; i < N; ++i) {
+            glColor3fv(&rgb[size_t(i) * 3]);
+            glVertex2fv(&xy[size_t(i) * 2]);
+        }
+        glEnd();
+        const std::vector<unsigned char> immediate = ctx().pixels();
+        glClear(GL_COLOR_BUFFER_BIT);
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(GL_COLOR_ARRAY);
+        glVertexPointer(2, GL_FLOAT, 0, xy.data());
+        glColorPointer(3, GL_FLOAT, 0, rgb.data());
+        glDrawArrays(mode, 0, N);
+        glDisableClientState(GL_VERTEX_ARRAY);
+        glDisableClientState(GL_COLOR_ARRAY);
+        EXPECT_EQ(errorName(glGetError()), errorName(GL_NO_ERROR));
+        long lit = 0;
+        for (size_t k = 0; k < immediate.size(); k += 4) lit += immediate[k] || immediate[k + 1];
+        EXPECT_GT(lit, 500);
+        EXPECT_TRUE(immediate == ctx().pixels()) << "immediate mode in parts differs";
+    }
+}
+
 TEST_F(GlStress, ListsNested64DeepAndSelfRecursion) {
     GLint maxNesting = 0;
     glGetIntegerv(GL_MAX_LIST_NESTING, &maxNesting);
