@@ -529,8 +529,7 @@ void Context::drawImmediatePart() {
             break;
         default: return;
     }
-    const std::vector<ImmediateVertex> part(vertices_.begin(), vertices_.begin() + long(draw));
-    drawVertices(mode, part, {true, true, true, true});
+    drawVertices(mode, vertices_, draw, {true, true, true, true});
     vertices_.erase(vertices_.begin(), vertices_.begin() + long(draw - keep));
 }
 
@@ -633,14 +632,14 @@ void Context::draw(GLenum mode, VertexAttribs& attribs, const DrawCall& callIn) 
 void Context::drawRecorded(GLenum mode, const std::vector<ImmediateVertex>& v,
                            RecordedArrays has) {
     if (!outside()) return;
-    drawVertices(mode, v, has);
+    drawVertices(mode, v, v.size(), has);
 }
 
-void Context::drawVertices(GLenum mode, const std::vector<ImmediateVertex>& v,
+void Context::drawVertices(GLenum mode, const std::vector<ImmediateVertex>& v, size_t count,
                            RecordedArrays has) {
-    if (v.empty()) return;
+    if (count == 0) return;
     VertexAttribs attribs;
-    attribs.vertexCount = uint32_t(v.size());
+    attribs.vertexCount = uint32_t(count);
     immediateAttrib(attribs.attrib[attrib::Position], v, offsetof(ImmediateVertex, position), 4);
     if (has.color)
         immediateAttrib(attribs.attrib[attrib::Color], v, offsetof(ImmediateVertex, color), 4);
@@ -651,7 +650,7 @@ void Context::drawVertices(GLenum mode, const std::vector<ImmediateVertex>& v,
                         4);
     if (has.edgeFlag) immediateAttrib(attribs.edgeFlag, v, offsetof(ImmediateVertex, edgeFlag), 1);
     DrawCall call;
-    call.count = uint32_t(v.size());
+    call.count = uint32_t(count);
     draw(mode, attribs, call);
 }
 
@@ -660,7 +659,7 @@ void Context::end() {
     const GLenum mode = *primitive_;
     primitive_.reset();
     // Every vertex carries all current attributes, so all come from the vertex array.
-    drawVertices(mode, vertices_, {true, true, true, true});
+    drawVertices(mode, vertices_, vertices_.size(), {true, true, true, true});
     vertices_.clear();
 }
 

@@ -243,8 +243,10 @@ class Context {
     /// Draws `call` over `attribs` (attributes at the builtin locations) with the
     /// fixed-function program of the current state.
     void draw(GLenum mode, VertexAttribs& attribs, const DrawCall& call);
-    /// Draws ImmediateVertex records (drawRecorded without the glBegin/glEnd check).
-    void drawVertices(GLenum mode, const std::vector<ImmediateVertex>& v, RecordedArrays has);
+    /// Draws the first `count` ImmediateVertex records of `v` (drawRecorded without the
+    /// glBegin/glEnd check).
+    void drawVertices(GLenum mode, const std::vector<ImmediateVertex>& v, size_t count,
+                      RecordedArrays has);
     /// Draws the complete primitives of a long glBegin/glEnd so far (context.cpp).
     void drawImmediatePart();
     /// Fills `attribs` from the enabled client arrays; false when nothing can be drawn (no
