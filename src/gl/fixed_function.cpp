@@ -14,10 +14,17 @@ namespace {
 float fogFactor(const FogState& f, float c) {
     float v = 1.0f;
     switch (f.mode) {
-        case GL_LINEAR: v = f.end != f.start ? (f.end - c) / (f.end - f.start) : 1.0f; break;
-        case GL_EXP: v = std::exp(-f.density * c); break;
-        case GL_EXP2: v = std::exp(-(f.density * c) * (f.density * c)); break;
-        default: break;
+        case GL_LINEAR:
+            v = f.end != f.start ? (f.end - c) / (f.end - f.start) : 1.0f;
+            break;
+        case GL_EXP:
+            v = std::exp(-f.density * c);
+            break;
+        case GL_EXP2:
+            v = std::exp(-(f.density * c) * (f.density * c));
+            break;
+        default:
+            break;
     }
     return std::clamp(v, 0.0f, 1.0f);
 }
@@ -80,18 +87,24 @@ void FixedFunctionProgram::vertex(const VertexAttribs& in, uint32_t index, Verte
             n = n * rescale_;
         }
         const vec3 e = eye.w != 0.0f ? eye.xyz() / eye.w : eye.xyz();
-        Material front = l.front;
+        // The material, with glColorMaterial's components replaced by this vertex's colour
+        // (a copy only when colour material is on).
         const GLenum cmFace = l.colorMaterialFace;
-        if (l.colorMaterial && cmFace != GL_BACK)
-            applyColorMaterial(l.colorMaterialMode, color, front);
-        const LitColor f = evaluateLighting(l, front, e, n);
+        auto materialOf = [&](const Material& m, bool tracked,
+                              Material& scratch) -> const Material& {
+            if (!tracked) return m;
+            scratch = m;
+            applyColorMaterial(l.colorMaterialMode, color, scratch);
+            return scratch;
+        };
+        Material scratch;
+        const LitColor f = evaluateLighting(
+            l, materialOf(l.front, l.colorMaterial && cmFace != GL_BACK, scratch), e, n);
         store(out, 0, &f.primary.x, 4);
         if (frontSecondary_ >= 0) store(out, frontSecondary_, &f.secondary.x, 3);
         if (twoSided_) {
-            Material back = l.back;
-            if (l.colorMaterial && cmFace != GL_FRONT)
-                applyColorMaterial(l.colorMaterialMode, color, back);
-            const LitColor b = evaluateLighting(l, back, e, -n);
+            const LitColor b = evaluateLighting(
+                l, materialOf(l.back, l.colorMaterial && cmFace != GL_FRONT, scratch), e, -n);
             store(out, back_, &b.primary.x, 4);
             if (backSecondary_ >= 0) store(out, backSecondary_, &b.secondary.x, 3);
         }
