@@ -46,10 +46,13 @@ int paramCount(GLenum pname) {
         case GL_EMISSION:
         case GL_AMBIENT_AND_DIFFUSE:
         case GL_LIGHT_MODEL_AMBIENT:
-        case GL_FOG_COLOR: return 4;
+        case GL_FOG_COLOR:
+            return 4;
         case GL_SPOT_DIRECTION:
-        case GL_COLOR_INDEXES: return 3;
-        default: return 1;
+        case GL_COLOR_INDEXES:
+            return 3;
+        default:
+            return 1;
     }
 }
 
@@ -77,8 +80,8 @@ std::array<float, 4> readParams(GLenum pname, const T* p, bool colorInts) {
 /// (positions, directions, exponents, cutoffs, attenuations, shininess, colour indices)
 /// rounds to the nearest integer. Out-of-range values clamp; NaN reads 0.
 GLint lightValueAsInt(GLenum pname, float v) {
-    const bool color = pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR ||
-                       pname == GL_EMISSION;
+    const bool color =
+        pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR || pname == GL_EMISSION;
     double x = color ? (4294967295.0 * double(v) - 1.0) / 2.0 : double(v);
     if (std::isnan(x)) return 0;
     x = std::round(x);
@@ -123,8 +126,9 @@ const GLubyte* GLAPIENTRY glGetString(GLenum name) {
                      static_cast<const GLubyte*>(nullptr));
 }
 GLboolean GLAPIENTRY glIsEnabled(GLenum cap) {
-    return immediate([&](Context& c) { return c.isEnabled(cap) ? GLboolean(GL_TRUE) : GLboolean(GL_FALSE); },
-                     GLboolean(GL_FALSE));
+    return immediate(
+        [&](Context& c) { return c.isEnabled(cap) ? GLboolean(GL_TRUE) : GLboolean(GL_FALSE); },
+        GLboolean(GL_FALSE));
 }
 void GLAPIENTRY glGetPointerv(GLenum pname, GLvoid** params) {
     immediate([&](Context& c) { c.getPointerv(pname, params); });
@@ -175,7 +179,9 @@ void GLAPIENTRY glBlendFunc(GLenum sfactor, GLenum dfactor) {
 }
 void GLAPIENTRY glBlendFuncSeparate(GLenum sfactorRGB, GLenum dfactorRGB, GLenum sfactorAlpha,
                                     GLenum dfactorAlpha) {
-    command([=](Context& c) { c.blendFuncSeparate(sfactorRGB, dfactorRGB, sfactorAlpha, dfactorAlpha); });
+    command([=](Context& c) {
+        c.blendFuncSeparate(sfactorRGB, dfactorRGB, sfactorAlpha, dfactorAlpha);
+    });
 }
 void GLAPIENTRY glBlendEquation(GLenum mode) {
     command([=](Context& c) { c.blendEquation(mode); });
@@ -304,16 +310,25 @@ void GLAPIENTRY glCallLists(GLsizei n, GLenum type, const GLvoid* lists) {
     int bytes = 0;
     switch (type) {
         case GL_BYTE:
-        case GL_UNSIGNED_BYTE: bytes = 1; break;
+        case GL_UNSIGNED_BYTE:
+            bytes = 1;
+            break;
         case GL_SHORT:
         case GL_UNSIGNED_SHORT:
-        case GL_2_BYTES: bytes = 2; break;
-        case GL_3_BYTES: bytes = 3; break;
+        case GL_2_BYTES:
+            bytes = 2;
+            break;
+        case GL_3_BYTES:
+            bytes = 3;
+            break;
         case GL_INT:
         case GL_UNSIGNED_INT:
         case GL_FLOAT:
-        case GL_4_BYTES: bytes = 4; break;
-        default: break;  // callLists reports INVALID_ENUM
+        case GL_4_BYTES:
+            bytes = 4;
+            break;
+        default:
+            break;  // callLists reports INVALID_ENUM
     }
     std::vector<unsigned char> names;
     if (n > 0 && lists && bytes > 0) {
@@ -328,8 +343,9 @@ void GLAPIENTRY glDeleteLists(GLuint list, GLsizei range) {
     immediate([=](Context& c) { c.deleteLists(list, range); });
 }
 GLboolean GLAPIENTRY glIsList(GLuint list) {
-    return immediate([=](Context& c) { return c.isList(list) ? GLboolean(GL_TRUE) : GLboolean(GL_FALSE); },
-                     GLboolean(GL_FALSE));
+    return immediate(
+        [=](Context& c) { return c.isList(list) ? GLboolean(GL_TRUE) : GLboolean(GL_FALSE); },
+        GLboolean(GL_FALSE));
 }
 void GLAPIENTRY glListBase(GLuint base) {
     command([=](Context& c) { c.listBase(base); });
@@ -368,9 +384,7 @@ void GLAPIENTRY glMaterialiv(GLenum face, GLenum pname, const GLint* params) {
 void GLAPIENTRY glLightModelf(GLenum pname, GLfloat param) {
     command([=](Context& c) { c.lightModel(pname, &param, 1); });
 }
-void GLAPIENTRY glLightModeli(GLenum pname, GLint param) {
-    glLightModelf(pname, GLfloat(param));
-}
+void GLAPIENTRY glLightModeli(GLenum pname, GLint param) { glLightModelf(pname, GLfloat(param)); }
 void GLAPIENTRY glLightModelfv(GLenum pname, const GLfloat* params) {
     const auto v = readParams(pname, params, false);
     command([=](Context& c) { c.lightModel(pname, v.data(), paramCount(pname)); });
@@ -430,7 +444,8 @@ void GLAPIENTRY glTexCoordPointer(GLint size, GLenum type, GLsizei stride, const
     immediate([&](Context& c) { c.arrayPointer(GL_TEXTURE_COORD_ARRAY, size, type, stride, ptr); });
 }
 void GLAPIENTRY glEdgeFlagPointer(GLsizei stride, const GLvoid* ptr) {
-    immediate([&](Context& c) { c.arrayPointer(GL_EDGE_FLAG_ARRAY, 1, GL_UNSIGNED_BYTE, stride, ptr); });
+    immediate(
+        [&](Context& c) { c.arrayPointer(GL_EDGE_FLAG_ARRAY, 1, GL_UNSIGNED_BYTE, stride, ptr); });
 }
 void GLAPIENTRY glEnableClientState(GLenum cap) {
     immediate([&](Context& c) { c.clientState(cap, true); });
@@ -463,8 +478,9 @@ void GLAPIENTRY glDeleteBuffers(GLsizei n, const GLuint* buffers) {
     immediate([&](Context& c) { c.deleteBuffers(n, buffers); });
 }
 GLboolean GLAPIENTRY glIsBuffer(GLuint buffer) {
-    return immediate([&](Context& c) { return c.isBuffer(buffer) ? GLboolean(GL_TRUE) : GLboolean(GL_FALSE); },
-                     GLboolean(GL_FALSE));
+    return immediate(
+        [&](Context& c) { return c.isBuffer(buffer) ? GLboolean(GL_TRUE) : GLboolean(GL_FALSE); },
+        GLboolean(GL_FALSE));
 }
 void GLAPIENTRY glBindBuffer(GLenum target, GLuint buffer) {
     immediate([&](Context& c) { c.bindBuffer(target, buffer); });
@@ -472,8 +488,7 @@ void GLAPIENTRY glBindBuffer(GLenum target, GLuint buffer) {
 void GLAPIENTRY glBufferData(GLenum target, GLsizeiptr size, const void* data, GLenum usage) {
     immediate([&](Context& c) { c.bufferData(target, size, data, usage); });
 }
-void GLAPIENTRY glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size,
-                                const void* data) {
+void GLAPIENTRY glBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, const void* data) {
     immediate([&](Context& c) { c.bufferSubData(target, offset, size, data); });
 }
 void GLAPIENTRY glGetBufferSubData(GLenum target, GLintptr offset, GLsizeiptr size, void* data) {
@@ -484,8 +499,11 @@ void* GLAPIENTRY glMapBuffer(GLenum target, GLenum access) {
                      static_cast<void*>(nullptr));
 }
 GLboolean GLAPIENTRY glUnmapBuffer(GLenum target) {
-    return immediate([&](Context& c) { return c.unmapBuffer(target) ? GLboolean(GL_TRUE) : GLboolean(GL_FALSE); },
-                     GLboolean(GL_FALSE));
+    return immediate(
+        [&](Context& c) {
+            return c.unmapBuffer(target) ? GLboolean(GL_TRUE) : GLboolean(GL_FALSE);
+        },
+        GLboolean(GL_FALSE));
 }
 void GLAPIENTRY glGetBufferParameteriv(GLenum target, GLenum pname, GLint* params) {
     immediate([&](Context& c) { c.getBufferParameteriv(target, pname, params); });

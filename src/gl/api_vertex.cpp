@@ -42,73 +42,73 @@ void rect4(float x1, float y1, float x2, float y2) {
 }  // namespace
 
 // glVertex: components convert directly; missing z = 0, w = 1.
-#define SGL_VERTEX(suffix, T)                                                                  \
-    void GLAPIENTRY glVertex2##suffix(T x, T y) { vertex4(float(x), float(y), 0.0f, 1.0f); }   \
-    void GLAPIENTRY glVertex3##suffix(T x, T y, T z) {                                         \
-        vertex4(float(x), float(y), float(z), 1.0f);                                           \
-    }                                                                                          \
-    void GLAPIENTRY glVertex4##suffix(T x, T y, T z, T w) {                                    \
-        vertex4(float(x), float(y), float(z), float(w));                                       \
-    }                                                                                          \
-    void GLAPIENTRY glVertex2##suffix##v(const T* v) {                                         \
-        vertex4(float(v[0]), float(v[1]), 0.0f, 1.0f);                                         \
-    }                                                                                          \
-    void GLAPIENTRY glVertex3##suffix##v(const T* v) {                                         \
-        vertex4(float(v[0]), float(v[1]), float(v[2]), 1.0f);                                  \
-    }                                                                                          \
-    void GLAPIENTRY glVertex4##suffix##v(const T* v) {                                         \
-        vertex4(float(v[0]), float(v[1]), float(v[2]), float(v[3]));                           \
+#define SGL_VERTEX(suffix, T)                                                                \
+    void GLAPIENTRY glVertex2##suffix(T x, T y) { vertex4(float(x), float(y), 0.0f, 1.0f); } \
+    void GLAPIENTRY glVertex3##suffix(T x, T y, T z) {                                       \
+        vertex4(float(x), float(y), float(z), 1.0f);                                         \
+    }                                                                                        \
+    void GLAPIENTRY glVertex4##suffix(T x, T y, T z, T w) {                                  \
+        vertex4(float(x), float(y), float(z), float(w));                                     \
+    }                                                                                        \
+    void GLAPIENTRY glVertex2##suffix##v(const T* v) {                                       \
+        vertex4(float(v[0]), float(v[1]), 0.0f, 1.0f);                                       \
+    }                                                                                        \
+    void GLAPIENTRY glVertex3##suffix##v(const T* v) {                                       \
+        vertex4(float(v[0]), float(v[1]), float(v[2]), 1.0f);                                \
+    }                                                                                        \
+    void GLAPIENTRY glVertex4##suffix##v(const T* v) {                                       \
+        vertex4(float(v[0]), float(v[1]), float(v[2]), float(v[3]));                         \
     }
 
 // glTexCoord: components convert directly; missing t = r = 0, q = 1.
-#define SGL_TEXCOORD(suffix, T)                                                                \
-    void GLAPIENTRY glTexCoord1##suffix(T s) { texCoord4(float(s), 0.0f, 0.0f, 1.0f); }        \
-    void GLAPIENTRY glTexCoord2##suffix(T s, T t) {                                            \
-        texCoord4(float(s), float(t), 0.0f, 1.0f);                                             \
-    }                                                                                          \
-    void GLAPIENTRY glTexCoord3##suffix(T s, T t, T r) {                                       \
-        texCoord4(float(s), float(t), float(r), 1.0f);                                         \
-    }                                                                                          \
-    void GLAPIENTRY glTexCoord4##suffix(T s, T t, T r, T q) {                                  \
-        texCoord4(float(s), float(t), float(r), float(q));                                     \
-    }                                                                                          \
-    void GLAPIENTRY glTexCoord1##suffix##v(const T* v) {                                       \
-        texCoord4(float(v[0]), 0.0f, 0.0f, 1.0f);                                              \
-    }                                                                                          \
-    void GLAPIENTRY glTexCoord2##suffix##v(const T* v) {                                       \
-        texCoord4(float(v[0]), float(v[1]), 0.0f, 1.0f);                                       \
-    }                                                                                          \
-    void GLAPIENTRY glTexCoord3##suffix##v(const T* v) {                                       \
-        texCoord4(float(v[0]), float(v[1]), float(v[2]), 1.0f);                                \
-    }                                                                                          \
-    void GLAPIENTRY glTexCoord4##suffix##v(const T* v) {                                       \
-        texCoord4(float(v[0]), float(v[1]), float(v[2]), float(v[3]));                         \
+#define SGL_TEXCOORD(suffix, T)                                                                  \
+    void GLAPIENTRY glTexCoord1##suffix(T s) { texCoord4(float(s), 0.0f, 0.0f, 1.0f); }          \
+    void GLAPIENTRY glTexCoord2##suffix(T s, T t) { texCoord4(float(s), float(t), 0.0f, 1.0f); } \
+    void GLAPIENTRY glTexCoord3##suffix(T s, T t, T r) {                                         \
+        texCoord4(float(s), float(t), float(r), 1.0f);                                           \
+    }                                                                                            \
+    void GLAPIENTRY glTexCoord4##suffix(T s, T t, T r, T q) {                                    \
+        texCoord4(float(s), float(t), float(r), float(q));                                       \
+    }                                                                                            \
+    void GLAPIENTRY glTexCoord1##suffix##v(const T* v) {                                         \
+        texCoord4(float(v[0]), 0.0f, 0.0f, 1.0f);                                                \
+    }                                                                                            \
+    void GLAPIENTRY glTexCoord2##suffix##v(const T* v) {                                         \
+        texCoord4(float(v[0]), float(v[1]), 0.0f, 1.0f);                                         \
+    }                                                                                            \
+    void GLAPIENTRY glTexCoord3##suffix##v(const T* v) {                                         \
+        texCoord4(float(v[0]), float(v[1]), float(v[2]), 1.0f);                                  \
+    }                                                                                            \
+    void GLAPIENTRY glTexCoord4##suffix##v(const T* v) {                                         \
+        texCoord4(float(v[0]), float(v[1]), float(v[2]), float(v[3]));                           \
     }
 
 // glColor: normalized per table 2.9; missing alpha = 1.
-#define SGL_COLOR(suffix, T)                                                                   \
+#define SGL_COLOR(suffix, T)                                                                     \
     void GLAPIENTRY glColor3##suffix(T r, T g, T b) { color4(norm(r), norm(g), norm(b), 1.0f); } \
-    void GLAPIENTRY glColor4##suffix(T r, T g, T b, T a) {                                     \
-        color4(norm(r), norm(g), norm(b), norm(a));                                            \
-    }                                                                                          \
-    void GLAPIENTRY glColor3##suffix##v(const T* v) {                                          \
-        color4(norm(v[0]), norm(v[1]), norm(v[2]), 1.0f);                                      \
-    }                                                                                          \
-    void GLAPIENTRY glColor4##suffix##v(const T* v) {                                          \
-        color4(norm(v[0]), norm(v[1]), norm(v[2]), norm(v[3]));                                \
+    void GLAPIENTRY glColor4##suffix(T r, T g, T b, T a) {                                       \
+        color4(norm(r), norm(g), norm(b), norm(a));                                              \
+    }                                                                                            \
+    void GLAPIENTRY glColor3##suffix##v(const T* v) {                                            \
+        color4(norm(v[0]), norm(v[1]), norm(v[2]), 1.0f);                                        \
+    }                                                                                            \
+    void GLAPIENTRY glColor4##suffix##v(const T* v) {                                            \
+        color4(norm(v[0]), norm(v[1]), norm(v[2]), norm(v[3]));                                  \
     }
 
 // glNormal: signed integers normalized per table 2.9.
-#define SGL_NORMAL(suffix, T)                                                                  \
-    void GLAPIENTRY glNormal3##suffix(T x, T y, T z) { normal3(norm(x), norm(y), norm(z)); }   \
-    void GLAPIENTRY glNormal3##suffix##v(const T* v) { normal3(norm(v[0]), norm(v[1]), norm(v[2])); }
+#define SGL_NORMAL(suffix, T)                                                                \
+    void GLAPIENTRY glNormal3##suffix(T x, T y, T z) { normal3(norm(x), norm(y), norm(z)); } \
+    void GLAPIENTRY glNormal3##suffix##v(const T* v) {                                       \
+        normal3(norm(v[0]), norm(v[1]), norm(v[2]));                                         \
+    }
 
-#define SGL_RECT(suffix, T)                                                                    \
-    void GLAPIENTRY glRect##suffix(T x1, T y1, T x2, T y2) {                                   \
-        rect4(float(x1), float(y1), float(x2), float(y2));                                     \
-    }                                                                                          \
-    void GLAPIENTRY glRect##suffix##v(const T* v1, const T* v2) {                              \
-        rect4(float(v1[0]), float(v1[1]), float(v2[0]), float(v2[1]));                         \
+#define SGL_RECT(suffix, T)                                            \
+    void GLAPIENTRY glRect##suffix(T x1, T y1, T x2, T y2) {           \
+        rect4(float(x1), float(y1), float(x2), float(y2));             \
+    }                                                                  \
+    void GLAPIENTRY glRect##suffix##v(const T* v1, const T* v2) {      \
+        rect4(float(v1[0]), float(v1[1]), float(v2[0]), float(v2[1])); \
     }
 
 extern "C" {

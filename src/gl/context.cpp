@@ -132,18 +132,20 @@ void setCurrentContext(Context* ctx) { tlsCurrent = ctx; }
 
 Context::Context() {
     // Capabilities softgl accepts but does not implement, with their initial values.
-    for (GLenum cap : {GL_DITHER})
-        inertCaps_[cap] = true;
-    for (GLenum cap : {GL_LINE_SMOOTH, GL_POINT_SMOOTH, GL_POLYGON_SMOOTH, GL_LINE_STIPPLE,
-                       GL_POLYGON_STIPPLE, GL_STENCIL_TEST, GL_COLOR_LOGIC_OP, GL_INDEX_LOGIC_OP,
-                       GL_TEXTURE_1D, GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R,
-                       GL_TEXTURE_GEN_Q, GL_CLIP_PLANE0, GL_CLIP_PLANE1, GL_CLIP_PLANE2,
-                       GL_CLIP_PLANE3, GL_CLIP_PLANE4, GL_CLIP_PLANE5, GL_AUTO_NORMAL,
-                       GL_MAP1_VERTEX_3, GL_MAP1_VERTEX_4, GL_MAP2_VERTEX_3, GL_MAP2_VERTEX_4,
-                       GL_MAP1_COLOR_4, GL_MAP2_COLOR_4, GL_MAP1_NORMAL, GL_MAP2_NORMAL,
-                       GL_MAP1_TEXTURE_COORD_2, GL_MAP2_TEXTURE_COORD_2, GL_COLOR_SUM,
-                       GL_MULTISAMPLE, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_COVERAGE,
-                       GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_FOG_COORD_SRC})
+    for (GLenum cap : {GL_DITHER}) inertCaps_[cap] = true;
+    for (GLenum cap : {GL_LINE_SMOOTH,     GL_POINT_SMOOTH,         GL_POLYGON_SMOOTH,
+                       GL_LINE_STIPPLE,    GL_POLYGON_STIPPLE,      GL_STENCIL_TEST,
+                       GL_COLOR_LOGIC_OP,  GL_INDEX_LOGIC_OP,       GL_TEXTURE_1D,
+                       GL_TEXTURE_GEN_S,   GL_TEXTURE_GEN_T,        GL_TEXTURE_GEN_R,
+                       GL_TEXTURE_GEN_Q,   GL_CLIP_PLANE0,          GL_CLIP_PLANE1,
+                       GL_CLIP_PLANE2,     GL_CLIP_PLANE3,          GL_CLIP_PLANE4,
+                       GL_CLIP_PLANE5,     GL_AUTO_NORMAL,          GL_MAP1_VERTEX_3,
+                       GL_MAP1_VERTEX_4,   GL_MAP2_VERTEX_3,        GL_MAP2_VERTEX_4,
+                       GL_MAP1_COLOR_4,    GL_MAP2_COLOR_4,         GL_MAP1_NORMAL,
+                       GL_MAP2_NORMAL,     GL_MAP1_TEXTURE_COORD_2, GL_MAP2_TEXTURE_COORD_2,
+                       GL_COLOR_SUM,       GL_MULTISAMPLE,          GL_SAMPLE_ALPHA_TO_COVERAGE,
+                       GL_SAMPLE_COVERAGE, GL_TEXTURE_3D,           GL_TEXTURE_CUBE_MAP,
+                       GL_FOG_COORD_SRC})
         inertCaps_[cap] = false;
     inertCaps_.erase(GL_FOG_COORD_SRC);  // not a capability
     for (GLenum h : {GL_PERSPECTIVE_CORRECTION_HINT, GL_POINT_SMOOTH_HINT, GL_LINE_SMOOTH_HINT,
@@ -164,7 +166,6 @@ void Context::bindFramebuffer(Framebuffer&& fb) {
         viewportSet_ = true;
     }
 }
-
 
 void Context::setError(GLenum error) {
     if (error_ == GL_NO_ERROR) error_ = error;
@@ -232,24 +233,51 @@ void Context::scissor(GLint x, GLint y, GLsizei width, GLsizei height) {
 void Context::enable(GLenum cap, bool on) {
     if (!outside()) return;
     switch (cap) {
-        case GL_DEPTH_TEST: state_.depthTest = on; return;
-        case GL_CULL_FACE: cullEnabled_ = on; return;
-        case GL_BLEND: state_.blend.enabled = on; return;
-        case GL_SCISSOR_TEST: state_.scissorTest = on; return;
-        case GL_POLYGON_OFFSET_FILL: state_.polygonOffset.fill = on; return;
-        case GL_POLYGON_OFFSET_LINE: state_.polygonOffset.line = on; return;
-        case GL_POLYGON_OFFSET_POINT: state_.polygonOffset.point = on; return;
-        case GL_ALPHA_TEST: alphaTest_ = on; return;
-        case GL_LIGHTING: lighting_.enabled = on; return;
+        case GL_DEPTH_TEST:
+            state_.depthTest = on;
+            return;
+        case GL_CULL_FACE:
+            cullEnabled_ = on;
+            return;
+        case GL_BLEND:
+            state_.blend.enabled = on;
+            return;
+        case GL_SCISSOR_TEST:
+            state_.scissorTest = on;
+            return;
+        case GL_POLYGON_OFFSET_FILL:
+            state_.polygonOffset.fill = on;
+            return;
+        case GL_POLYGON_OFFSET_LINE:
+            state_.polygonOffset.line = on;
+            return;
+        case GL_POLYGON_OFFSET_POINT:
+            state_.polygonOffset.point = on;
+            return;
+        case GL_ALPHA_TEST:
+            alphaTest_ = on;
+            return;
+        case GL_LIGHTING:
+            lighting_.enabled = on;
+            return;
         case GL_COLOR_MATERIAL:
             lighting_.colorMaterial = on;
             trackColorMaterial();
             return;
-        case GL_NORMALIZE: lighting_.normalize = on; return;
-        case GL_RESCALE_NORMAL: lighting_.rescaleNormal = on; return;
-        case GL_FOG: fog_.enabled = on; return;
-        case GL_TEXTURE_2D: texture2D_ = on; return;
-        default: break;
+        case GL_NORMALIZE:
+            lighting_.normalize = on;
+            return;
+        case GL_RESCALE_NORMAL:
+            lighting_.rescaleNormal = on;
+            return;
+        case GL_FOG:
+            fog_.enabled = on;
+            return;
+        case GL_TEXTURE_2D:
+            texture2D_ = on;
+            return;
+        default:
+            break;
     }
     if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + MaxLights) {
         lighting_.lights[cap - GL_LIGHT0].enabled = on;
@@ -263,28 +291,49 @@ void Context::enable(GLenum cap, bool on) {
 bool Context::isEnabled(GLenum cap) {
     if (!outside()) return false;
     switch (cap) {
-        case GL_DEPTH_TEST: return state_.depthTest;
-        case GL_CULL_FACE: return cullEnabled_;
-        case GL_BLEND: return state_.blend.enabled;
-        case GL_SCISSOR_TEST: return state_.scissorTest;
-        case GL_POLYGON_OFFSET_FILL: return state_.polygonOffset.fill;
-        case GL_POLYGON_OFFSET_LINE: return state_.polygonOffset.line;
-        case GL_POLYGON_OFFSET_POINT: return state_.polygonOffset.point;
-        case GL_ALPHA_TEST: return alphaTest_;
-        case GL_LIGHTING: return lighting_.enabled;
-        case GL_COLOR_MATERIAL: return lighting_.colorMaterial;
-        case GL_NORMALIZE: return lighting_.normalize;
-        case GL_RESCALE_NORMAL: return lighting_.rescaleNormal;
-        case GL_FOG: return fog_.enabled;
-        case GL_TEXTURE_2D: return texture2D_;
+        case GL_DEPTH_TEST:
+            return state_.depthTest;
+        case GL_CULL_FACE:
+            return cullEnabled_;
+        case GL_BLEND:
+            return state_.blend.enabled;
+        case GL_SCISSOR_TEST:
+            return state_.scissorTest;
+        case GL_POLYGON_OFFSET_FILL:
+            return state_.polygonOffset.fill;
+        case GL_POLYGON_OFFSET_LINE:
+            return state_.polygonOffset.line;
+        case GL_POLYGON_OFFSET_POINT:
+            return state_.polygonOffset.point;
+        case GL_ALPHA_TEST:
+            return alphaTest_;
+        case GL_LIGHTING:
+            return lighting_.enabled;
+        case GL_COLOR_MATERIAL:
+            return lighting_.colorMaterial;
+        case GL_NORMALIZE:
+            return lighting_.normalize;
+        case GL_RESCALE_NORMAL:
+            return lighting_.rescaleNormal;
+        case GL_FOG:
+            return fog_.enabled;
+        case GL_TEXTURE_2D:
+            return texture2D_;
         // Client state (GL 1.5 §2.8) is queried with glIsEnabled too.
-        case GL_VERTEX_ARRAY: return arrays_.vertex.enabled;
-        case GL_NORMAL_ARRAY: return arrays_.normal.enabled;
-        case GL_COLOR_ARRAY: return arrays_.color.enabled;
-        case GL_TEXTURE_COORD_ARRAY: return arrays_.texCoord.enabled;
-        case GL_EDGE_FLAG_ARRAY: return arrays_.edgeFlag.enabled;
-        case GL_INDEX_ARRAY: return false;  // colour-index mode only: never enabled
-        default: break;
+        case GL_VERTEX_ARRAY:
+            return arrays_.vertex.enabled;
+        case GL_NORMAL_ARRAY:
+            return arrays_.normal.enabled;
+        case GL_COLOR_ARRAY:
+            return arrays_.color.enabled;
+        case GL_TEXTURE_COORD_ARRAY:
+            return arrays_.texCoord.enabled;
+        case GL_EDGE_FLAG_ARRAY:
+            return arrays_.edgeFlag.enabled;
+        case GL_INDEX_ARRAY:
+            return false;  // colour-index mode only: never enabled
+        default:
+            break;
     }
     if (cap >= GL_LIGHT0 && cap < GL_LIGHT0 + MaxLights)
         return lighting_.lights[cap - GL_LIGHT0].enabled;
@@ -517,17 +566,28 @@ void Context::drawImmediatePart() {
     size_t draw = 0, keep = 0;
     const size_t n = vertices_.size();
     switch (mode) {
-        case GL_POINTS: draw = n; break;
-        case GL_LINES: draw = n - n % 2; break;
-        case GL_TRIANGLES: draw = n - n % 3; break;
-        case GL_QUADS: draw = n - n % 4; break;
-        case GL_LINE_STRIP: draw = n, keep = 1; break;
+        case GL_POINTS:
+            draw = n;
+            break;
+        case GL_LINES:
+            draw = n - n % 2;
+            break;
+        case GL_TRIANGLES:
+            draw = n - n % 3;
+            break;
+        case GL_QUADS:
+            draw = n - n % 4;
+            break;
+        case GL_LINE_STRIP:
+            draw = n, keep = 1;
+            break;
         case GL_TRIANGLE_STRIP:
         case GL_QUAD_STRIP:
             if (n % 2 != 0) return;  // wait for the next vertex to keep the parity
             draw = n, keep = 2;
             break;
-        default: return;
+        default:
+            return;
     }
     drawVertices(mode, vertices_, draw, {true, true, true, true});
     vertices_.erase(vertices_.begin(), vertices_.begin() + long(draw - keep));
@@ -571,17 +631,28 @@ namespace {
 
 std::optional<Topology> toTopology(GLenum mode) {
     switch (mode) {
-        case GL_POINTS: return Topology::Points;
-        case GL_LINES: return Topology::Lines;
-        case GL_LINE_STRIP: return Topology::LineStrip;
-        case GL_LINE_LOOP: return Topology::LineLoop;
-        case GL_TRIANGLES: return Topology::Triangles;
-        case GL_TRIANGLE_STRIP: return Topology::TriangleStrip;
-        case GL_TRIANGLE_FAN: return Topology::TriangleFan;
-        case GL_QUADS: return Topology::Quads;
-        case GL_QUAD_STRIP: return Topology::QuadStrip;
-        case GL_POLYGON: return Topology::Polygon;
-        default: return std::nullopt;
+        case GL_POINTS:
+            return Topology::Points;
+        case GL_LINES:
+            return Topology::Lines;
+        case GL_LINE_STRIP:
+            return Topology::LineStrip;
+        case GL_LINE_LOOP:
+            return Topology::LineLoop;
+        case GL_TRIANGLES:
+            return Topology::Triangles;
+        case GL_TRIANGLE_STRIP:
+            return Topology::TriangleStrip;
+        case GL_TRIANGLE_FAN:
+            return Topology::TriangleFan;
+        case GL_QUADS:
+            return Topology::Quads;
+        case GL_QUAD_STRIP:
+            return Topology::QuadStrip;
+        case GL_POLYGON:
+            return Topology::Polygon;
+        default:
+            return std::nullopt;
     }
 }
 
@@ -629,8 +700,7 @@ void Context::draw(GLenum mode, VertexAttribs& attribs, const DrawCall& callIn) 
     (void)renderer_.draw(*fb_, pipelineState(), program, attribs, call);
 }
 
-void Context::drawRecorded(GLenum mode, const std::vector<ImmediateVertex>& v,
-                           RecordedArrays has) {
+void Context::drawRecorded(GLenum mode, const std::vector<ImmediateVertex>& v, RecordedArrays has) {
     if (!outside()) return;
     drawVertices(mode, v, v.size(), has);
 }

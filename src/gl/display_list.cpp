@@ -92,23 +92,36 @@ void Context::callLists(GLsizei n, GLenum type, const void* lists) {
     switch (type) {
         case GL_BYTE:
         case GL_UNSIGNED_BYTE:
-        case GL_2_BYTES: bytes = type == GL_2_BYTES ? 2 : 1; break;
+        case GL_2_BYTES:
+            bytes = type == GL_2_BYTES ? 2 : 1;
+            break;
         case GL_SHORT:
-        case GL_UNSIGNED_SHORT: bytes = 2; break;
-        case GL_3_BYTES: bytes = 3; break;
+        case GL_UNSIGNED_SHORT:
+            bytes = 2;
+            break;
+        case GL_3_BYTES:
+            bytes = 3;
+            break;
         case GL_INT:
         case GL_UNSIGNED_INT:
         case GL_FLOAT:
-        case GL_4_BYTES: bytes = 4; break;
-        default: return setError(GL_INVALID_ENUM);
+        case GL_4_BYTES:
+            bytes = 4;
+            break;
+        default:
+            return setError(GL_INVALID_ENUM);
     }
     if (n == 0 || !lists) return;
     const auto* p = static_cast<const unsigned char*>(lists);
     for (GLsizei i = 0; i < n; ++i, p += bytes) {
         GLuint name = 0;
         switch (type) {
-            case GL_BYTE: name = GLuint(GLint(*reinterpret_cast<const GLbyte*>(p))); break;
-            case GL_UNSIGNED_BYTE: name = *p; break;
+            case GL_BYTE:
+                name = GLuint(GLint(*reinterpret_cast<const GLbyte*>(p)));
+                break;
+            case GL_UNSIGNED_BYTE:
+                name = *p;
+                break;
             case GL_SHORT: {
                 GLshort v;
                 std::memcpy(&v, p, 2);
@@ -122,7 +135,9 @@ void Context::callLists(GLsizei n, GLenum type, const void* lists) {
                 break;
             }
             case GL_INT:
-            case GL_UNSIGNED_INT: std::memcpy(&name, p, 4); break;
+            case GL_UNSIGNED_INT:
+                std::memcpy(&name, p, 4);
+                break;
             case GL_FLOAT: {
                 float v;
                 std::memcpy(&v, p, 4);
@@ -133,12 +148,17 @@ void Context::callLists(GLsizei n, GLenum type, const void* lists) {
                 break;
             }
             // §5.4: the multi-byte types are big-endian byte sequences.
-            case GL_2_BYTES: name = GLuint(p[0]) << 8 | p[1]; break;
-            case GL_3_BYTES: name = GLuint(p[0]) << 16 | GLuint(p[1]) << 8 | p[2]; break;
+            case GL_2_BYTES:
+                name = GLuint(p[0]) << 8 | p[1];
+                break;
+            case GL_3_BYTES:
+                name = GLuint(p[0]) << 16 | GLuint(p[1]) << 8 | p[2];
+                break;
             case GL_4_BYTES:
                 name = GLuint(p[0]) << 24 | GLuint(p[1]) << 16 | GLuint(p[2]) << 8 | p[3];
                 break;
-            default: break;
+            default:
+                break;
         }
         executeList(listBase_ + name);
     }

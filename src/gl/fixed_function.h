@@ -17,10 +17,10 @@ namespace sgl::gl {
 
 /// Everything the fixed-function program reads, copied from the context at the draw.
 struct FixedFunctionState {
-    mat4 clipFromObject;   ///< projection * modelview
-    mat4 eyeFromObject;    ///< modelview
-    mat4 texFromObject;    ///< the texture matrix (object texture coordinates -> texture space)
-    bool flat = false;     ///< glShadeModel(GL_FLAT)
+    mat4 clipFromObject;  ///< projection * modelview
+    mat4 eyeFromObject;   ///< modelview
+    mat4 texFromObject;   ///< the texture matrix (object texture coordinates -> texture space)
+    bool flat = false;    ///< glShadeModel(GL_FLAT)
     LightingState lighting;
     bool texturing = false;  ///< GL_TEXTURE_2D enabled and a complete texture bound
     SampledTexture texture;

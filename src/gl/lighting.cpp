@@ -22,7 +22,6 @@ namespace {
 /// n ⊙ v of §2.14.1: max(dot, 0).
 float dotClamped(const vec3& a, const vec3& b) { return std::max(dot(a, b), 0.0f); }
 
-
 }  // namespace
 
 LitColor evaluateLighting(const LightingState& s, const Material& m, const vec3& eye,
@@ -53,7 +52,8 @@ LitColor evaluateLighting(const LightingState& s, const Material& m, const vec3&
         const float k = attenuation * spot;
         if (k == 0.0f) continue;
         const float diffuse = dotClamped(n, vp);
-        vec3 term = m.ambient.xyz() * l.ambient.xyz() + diffuse * (m.diffuse.xyz() * l.diffuse.xyz());
+        vec3 term =
+            m.ambient.xyz() * l.ambient.xyz() + diffuse * (m.diffuse.xyz() * l.diffuse.xyz());
         if (diffuse != 0.0f) {  // f_i
             const vec3 h = normalize(vp + toEye);
             const float spec = std::pow(dotClamped(n, h), m.shininess);
@@ -73,12 +73,23 @@ LitColor evaluateLighting(const LightingState& s, const Material& m, const vec3&
 
 void applyColorMaterial(GLenum mode, const vec4& color, Material& m) {
     switch (mode) {
-        case GL_AMBIENT: m.ambient = color; break;
-        case GL_DIFFUSE: m.diffuse = color; break;
-        case GL_SPECULAR: m.specular = color; break;
-        case GL_EMISSION: m.emission = color; break;
-        case GL_AMBIENT_AND_DIFFUSE: m.ambient = m.diffuse = color; break;
-        default: break;
+        case GL_AMBIENT:
+            m.ambient = color;
+            break;
+        case GL_DIFFUSE:
+            m.diffuse = color;
+            break;
+        case GL_SPECULAR:
+            m.specular = color;
+            break;
+        case GL_EMISSION:
+            m.emission = color;
+            break;
+        case GL_AMBIENT_AND_DIFFUSE:
+            m.ambient = m.diffuse = color;
+            break;
+        default:
+            break;
     }
 }
 
@@ -134,19 +145,40 @@ void Context::light(GLenum lightName, GLenum pname, const float* p, int count) {
             return setError(GL_INVALID_ENUM);
     }
     switch (pname) {
-        case GL_AMBIENT: l.ambient = vec4Of(p); break;
-        case GL_DIFFUSE: l.diffuse = vec4Of(p); break;
-        case GL_SPECULAR: l.specular = vec4Of(p); break;
+        case GL_AMBIENT:
+            l.ambient = vec4Of(p);
+            break;
+        case GL_DIFFUSE:
+            l.diffuse = vec4Of(p);
+            break;
+        case GL_SPECULAR:
+            l.specular = vec4Of(p);
+            break;
         // §2.14.2: position and spot direction are transformed by the modelview matrix (its
         // upper 3x3 for the direction) when they are specified.
-        case GL_POSITION: l.position = mv * vec4Of(p); break;
-        case GL_SPOT_DIRECTION: l.spotDirection = toMat3(mv) * vec3(p[0], p[1], p[2]); break;
-        case GL_SPOT_EXPONENT: l.spotExponent = p[0]; break;
-        case GL_SPOT_CUTOFF: l.spotCutoff = p[0]; break;
-        case GL_CONSTANT_ATTENUATION: l.attenuation[0] = p[0]; break;
-        case GL_LINEAR_ATTENUATION: l.attenuation[1] = p[0]; break;
-        case GL_QUADRATIC_ATTENUATION: l.attenuation[2] = p[0]; break;
-        default: break;
+        case GL_POSITION:
+            l.position = mv * vec4Of(p);
+            break;
+        case GL_SPOT_DIRECTION:
+            l.spotDirection = toMat3(mv) * vec3(p[0], p[1], p[2]);
+            break;
+        case GL_SPOT_EXPONENT:
+            l.spotExponent = p[0];
+            break;
+        case GL_SPOT_CUTOFF:
+            l.spotCutoff = p[0];
+            break;
+        case GL_CONSTANT_ATTENUATION:
+            l.attenuation[0] = p[0];
+            break;
+        case GL_LINEAR_ATTENUATION:
+            l.attenuation[1] = p[0];
+            break;
+        case GL_QUADRATIC_ATTENUATION:
+            l.attenuation[2] = p[0];
+            break;
+        default:
+            break;
     }
 }
 
@@ -171,7 +203,8 @@ void Context::material(GLenum face, GLenum pname, const float* p, int count) {
             return setError(GL_INVALID_ENUM);
     }
     for (Material* m : {&lighting_.front, &lighting_.back}) {
-        if ((m == &lighting_.front && face == GL_BACK) || (m == &lighting_.back && face == GL_FRONT))
+        if ((m == &lighting_.front && face == GL_BACK) ||
+            (m == &lighting_.back && face == GL_FRONT))
             continue;
         if (pname == GL_SHININESS)
             m->shininess = p[0];
@@ -261,19 +294,39 @@ bool Context::getLight(GLenum lightName, GLenum pname, float* out) {
     const LightSource& l = lighting_.lights[lightName - GL_LIGHT0];
     auto put = [&](const vec4& v) { std::copy(&v.x, &v.x + 4, out); };
     switch (pname) {
-        case GL_AMBIENT: put(l.ambient); return true;
-        case GL_DIFFUSE: put(l.diffuse); return true;
-        case GL_SPECULAR: put(l.specular); return true;
-        case GL_POSITION: put(l.position); return true;
+        case GL_AMBIENT:
+            put(l.ambient);
+            return true;
+        case GL_DIFFUSE:
+            put(l.diffuse);
+            return true;
+        case GL_SPECULAR:
+            put(l.specular);
+            return true;
+        case GL_POSITION:
+            put(l.position);
+            return true;
         case GL_SPOT_DIRECTION:
             out[0] = l.spotDirection.x, out[1] = l.spotDirection.y, out[2] = l.spotDirection.z;
             return true;
-        case GL_SPOT_EXPONENT: out[0] = l.spotExponent; return true;
-        case GL_SPOT_CUTOFF: out[0] = l.spotCutoff; return true;
-        case GL_CONSTANT_ATTENUATION: out[0] = l.attenuation[0]; return true;
-        case GL_LINEAR_ATTENUATION: out[0] = l.attenuation[1]; return true;
-        case GL_QUADRATIC_ATTENUATION: out[0] = l.attenuation[2]; return true;
-        default: setError(GL_INVALID_ENUM); return false;
+        case GL_SPOT_EXPONENT:
+            out[0] = l.spotExponent;
+            return true;
+        case GL_SPOT_CUTOFF:
+            out[0] = l.spotCutoff;
+            return true;
+        case GL_CONSTANT_ATTENUATION:
+            out[0] = l.attenuation[0];
+            return true;
+        case GL_LINEAR_ATTENUATION:
+            out[0] = l.attenuation[1];
+            return true;
+        case GL_QUADRATIC_ATTENUATION:
+            out[0] = l.attenuation[2];
+            return true;
+        default:
+            setError(GL_INVALID_ENUM);
+            return false;
     }
 }
 
@@ -286,13 +339,27 @@ bool Context::getMaterial(GLenum face, GLenum pname, float* out) {
     const Material& m = face == GL_FRONT ? lighting_.front : lighting_.back;
     auto put = [&](const vec4& v) { std::copy(&v.x, &v.x + 4, out); };
     switch (pname) {
-        case GL_AMBIENT: put(m.ambient); return true;
-        case GL_DIFFUSE: put(m.diffuse); return true;
-        case GL_SPECULAR: put(m.specular); return true;
-        case GL_EMISSION: put(m.emission); return true;
-        case GL_SHININESS: out[0] = m.shininess; return true;
-        case GL_COLOR_INDEXES: out[0] = 0, out[1] = 1, out[2] = 1; return true;
-        default: setError(GL_INVALID_ENUM); return false;
+        case GL_AMBIENT:
+            put(m.ambient);
+            return true;
+        case GL_DIFFUSE:
+            put(m.diffuse);
+            return true;
+        case GL_SPECULAR:
+            put(m.specular);
+            return true;
+        case GL_EMISSION:
+            put(m.emission);
+            return true;
+        case GL_SHININESS:
+            out[0] = m.shininess;
+            return true;
+        case GL_COLOR_INDEXES:
+            out[0] = 0, out[1] = 1, out[2] = 1;
+            return true;
+        default:
+            setError(GL_INVALID_ENUM);
+            return false;
     }
 }
 

@@ -20,10 +20,10 @@ struct LightSource {
     vec4 ambient{0, 0, 0, 1};
     vec4 diffuse{0, 0, 0, 1};
     vec4 specular{0, 0, 0, 1};
-    vec4 position{0, 0, 1, 0};       ///< eye coordinates; w = 0 is a directional light
-    vec3 spotDirection{0, 0, -1};    ///< eye coordinates
-    float spotExponent = 0.0f;       ///< [0, 128]
-    float spotCutoff = 180.0f;       ///< degrees, [0, 90] or 180 (no spot)
+    vec4 position{0, 0, 1, 0};         ///< eye coordinates; w = 0 is a directional light
+    vec3 spotDirection{0, 0, -1};      ///< eye coordinates
+    float spotExponent = 0.0f;         ///< [0, 128]
+    float spotCutoff = 180.0f;         ///< degrees, [0, 90] or 180 (no spot)
     float attenuation[3] = {1, 0, 0};  ///< constant, linear, quadratic
     bool enabled = false;
 };

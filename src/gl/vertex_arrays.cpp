@@ -18,26 +18,39 @@ namespace {
 
 std::optional<AttribType> toAttribType(GLenum t) {
     switch (t) {
-        case GL_BYTE: return AttribType::Int8;
-        case GL_UNSIGNED_BYTE: return AttribType::UInt8;
-        case GL_SHORT: return AttribType::Int16;
-        case GL_UNSIGNED_SHORT: return AttribType::UInt16;
-        case GL_INT: return AttribType::Int32;
-        case GL_UNSIGNED_INT: return AttribType::UInt32;
-        case GL_FLOAT: return AttribType::Float;
-        case GL_DOUBLE: return AttribType::Double;
-        default: return std::nullopt;
+        case GL_BYTE:
+            return AttribType::Int8;
+        case GL_UNSIGNED_BYTE:
+            return AttribType::UInt8;
+        case GL_SHORT:
+            return AttribType::Int16;
+        case GL_UNSIGNED_SHORT:
+            return AttribType::UInt16;
+        case GL_INT:
+            return AttribType::Int32;
+        case GL_UNSIGNED_INT:
+            return AttribType::UInt32;
+        case GL_FLOAT:
+            return AttribType::Float;
+        case GL_DOUBLE:
+            return AttribType::Double;
+        default:
+            return std::nullopt;
     }
 }
 
 int typeBytes(GLenum t) {
     switch (t) {
         case GL_BYTE:
-        case GL_UNSIGNED_BYTE: return 1;
+        case GL_UNSIGNED_BYTE:
+            return 1;
         case GL_SHORT:
-        case GL_UNSIGNED_SHORT: return 2;
-        case GL_DOUBLE: return 8;
-        default: return 4;
+        case GL_UNSIGNED_SHORT:
+            return 2;
+        case GL_DOUBLE:
+            return 8;
+        default:
+            return 4;
     }
 }
 
@@ -52,8 +65,7 @@ size_t strideOf(const ClientArray& a) {
 
 // ---- Array specification -------------------------------------------------------------------
 
-void Context::arrayPointer(GLenum array, GLint size, GLenum type, GLsizei stride,
-                           const void* ptr) {
+void Context::arrayPointer(GLenum array, GLint size, GLenum type, GLsizei stride, const void* ptr) {
     // GL 1.5 §2.6.3: only the commands it lists may run between glBegin and glEnd; the
     // client-state ones are not among them (INVALID_OPERATION, state unchanged).
     if (!outside()) return;
@@ -87,7 +99,8 @@ void Context::arrayPointer(GLenum array, GLint size, GLenum type, GLsizei stride
             sizeOk = size == 1;
             typeOk = type == GL_UNSIGNED_BYTE;  // GLboolean
             break;
-        default: return setError(GL_INVALID_ENUM);
+        default:
+            return setError(GL_INVALID_ENUM);
     }
     if (!sizeOk || stride < 0) return setError(GL_INVALID_VALUE);
     if (!typeOk) return setError(GL_INVALID_ENUM);
@@ -102,13 +115,25 @@ void Context::arrayPointer(GLenum array, GLint size, GLenum type, GLsizei stride
 void Context::clientState(GLenum array, bool on) {
     if (!outside()) return;  // §2.6.3
     switch (array) {
-        case GL_VERTEX_ARRAY: arrays_.vertex.enabled = on; return;
-        case GL_NORMAL_ARRAY: arrays_.normal.enabled = on; return;
-        case GL_COLOR_ARRAY: arrays_.color.enabled = on; return;
-        case GL_TEXTURE_COORD_ARRAY: arrays_.texCoord.enabled = on; return;
-        case GL_EDGE_FLAG_ARRAY: arrays_.edgeFlag.enabled = on; return;
-        case GL_INDEX_ARRAY: return;  // colour-index mode only
-        default: return setError(GL_INVALID_ENUM);
+        case GL_VERTEX_ARRAY:
+            arrays_.vertex.enabled = on;
+            return;
+        case GL_NORMAL_ARRAY:
+            arrays_.normal.enabled = on;
+            return;
+        case GL_COLOR_ARRAY:
+            arrays_.color.enabled = on;
+            return;
+        case GL_TEXTURE_COORD_ARRAY:
+            arrays_.texCoord.enabled = on;
+            return;
+        case GL_EDGE_FLAG_ARRAY:
+            arrays_.edgeFlag.enabled = on;
+            return;
+        case GL_INDEX_ARRAY:
+            return;  // colour-index mode only
+        default:
+            return setError(GL_INVALID_ENUM);
     }
 }
 
@@ -199,7 +224,8 @@ bool Context::arraysAttribs(VertexAttribs& attribs, uint32_t vertexCount, bool r
             const uint64_t size = it->second.data.size();
             const uint64_t offset = reinterpret_cast<uintptr_t>(a.pointer);
             const uint64_t elem = uint64_t(a.size) * uint64_t(typeBytes(a.type));
-            const uint64_t fit = size >= offset + elem ? (size - offset - elem) / strideOf(a) + 1 : 0;
+            const uint64_t fit =
+                size >= offset + elem ? (size - offset - elem) / strideOf(a) + 1 : 0;
             count = std::min(count, fit);
         }
         const void* p = resolvePointer(a);
@@ -224,7 +250,8 @@ ImmediateVertex Context::fetchArrayElement(uint32_t i, RecordedArrays& has) {
     if (i >= a.vertexCount) return v;
     if (arrays_.vertex.enabled && a.attrib[attrib::Position].data)
         v.position = a.attrib[attrib::Position].fetch(i);
-    if ((has.color = a.attrib[attrib::Color].data != nullptr)) v.color = a.attrib[attrib::Color].fetch(i);
+    if ((has.color = a.attrib[attrib::Color].data != nullptr))
+        v.color = a.attrib[attrib::Color].fetch(i);
     if ((has.normal = a.attrib[attrib::Normal].data != nullptr))
         v.normal = vec3(a.attrib[attrib::Normal].fetch(i));
     if ((has.texCoord = a.attrib[attrib::TexCoord].data != nullptr))
@@ -272,7 +299,8 @@ namespace {
 /// Index `i` of an index array of `type` (GL_UNSIGNED_BYTE / SHORT / INT).
 uint32_t readIndex(GLenum type, const unsigned char* p, size_t i) {
     switch (type) {
-        case GL_UNSIGNED_BYTE: return p[i];
+        case GL_UNSIGNED_BYTE:
+            return p[i];
         case GL_UNSIGNED_SHORT: {
             uint16_t v;
             std::memcpy(&v, p + 2 * i, 2);
@@ -332,7 +360,8 @@ void Context::drawElements(GLenum mode, GLsizei count, GLenum type, const void* 
     }
     if (count == 0 || !p) return;
     uint32_t maxIndex = 0;
-    for (GLsizei i = 0; i < count; ++i) maxIndex = std::max(maxIndex, readIndex(type, p, size_t(i)));
+    for (GLsizei i = 0; i < count; ++i)
+        maxIndex = std::max(maxIndex, readIndex(type, p, size_t(i)));
     const uint32_t vertexCount = maxIndex == 0xffffffffu ? maxIndex : maxIndex + 1;
     if (compilingList()) {
         VertexAttribs a;
@@ -357,8 +386,8 @@ void Context::drawElements(GLenum mode, GLsizei count, GLenum type, const void* 
     draw(mode, attribs, call);
 }
 
-void Context::drawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count,
-                                GLenum type, const void* indices) {
+void Context::drawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
+                                const void* indices) {
     if (end < start) {
         if (outside()) setError(GL_INVALID_VALUE);
         return;
@@ -396,8 +425,10 @@ bool isUsage(GLenum u) {
         case GL_STATIC_COPY:
         case GL_DYNAMIC_DRAW:
         case GL_DYNAMIC_READ:
-        case GL_DYNAMIC_COPY: return true;
-        default: return false;
+        case GL_DYNAMIC_COPY:
+            return true;
+        default:
+            return false;
     }
 }
 
@@ -428,8 +459,8 @@ void Context::deleteBuffers(GLsizei n, const GLuint* names) {
         // have no storage left and are treated as disabled (ClientArray::orphaned).
         if (arrayBuffer_ == name) arrayBuffer_ = 0;
         if (elementArrayBuffer_ == name) elementArrayBuffer_ = 0;
-        for (ClientArray* a : {&arrays_.vertex, &arrays_.normal, &arrays_.color,
-                               &arrays_.texCoord, &arrays_.edgeFlag})
+        for (ClientArray* a : {&arrays_.vertex, &arrays_.normal, &arrays_.color, &arrays_.texCoord,
+                               &arrays_.edgeFlag})
             if (a->buffer == name) {
                 a->buffer = 0;
                 a->orphaned = true;
@@ -535,18 +566,26 @@ void Context::getBufferParameteriv(GLenum target, GLenum pname, GLint* out) {
     BufferObject* b = boundBuffer(target);
     if (!b) return setError(GL_INVALID_OPERATION);
     switch (pname) {
-        case GL_BUFFER_SIZE: *out = GLint(std::min<size_t>(b->data.size(), 0x7fffffff)); return;
-        case GL_BUFFER_USAGE: *out = GLint(b->usage); return;
-        case GL_BUFFER_ACCESS: *out = GLint(b->access); return;
-        case GL_BUFFER_MAPPED: *out = b->mapped ? GL_TRUE : GL_FALSE; return;
-        default: return setError(GL_INVALID_ENUM);
+        case GL_BUFFER_SIZE:
+            *out = GLint(std::min<size_t>(b->data.size(), 0x7fffffff));
+            return;
+        case GL_BUFFER_USAGE:
+            *out = GLint(b->usage);
+            return;
+        case GL_BUFFER_ACCESS:
+            *out = GLint(b->access);
+            return;
+        case GL_BUFFER_MAPPED:
+            *out = b->mapped ? GL_TRUE : GL_FALSE;
+            return;
+        default:
+            return setError(GL_INVALID_ENUM);
     }
 }
 
 void Context::getBufferPointerv(GLenum target, GLenum pname, void** out) {
     if (!outside()) return;
-    if (!isBufferTarget(target) || pname != GL_BUFFER_MAP_POINTER)
-        return setError(GL_INVALID_ENUM);
+    if (!isBufferTarget(target) || pname != GL_BUFFER_MAP_POINTER) return setError(GL_INVALID_ENUM);
     BufferObject* b = boundBuffer(target);
     if (!b) return setError(GL_INVALID_OPERATION);
     *out = b->mapped ? (b->data.empty() ? static_cast<void*>(b) : b->data.data()) : nullptr;
@@ -555,14 +594,23 @@ void Context::getBufferPointerv(GLenum target, GLenum pname, void** out) {
 void Context::getPointerv(GLenum pname, void** out) {
     if (!outside()) return;  // §2.6.3: a query, not allowed between glBegin and glEnd
     switch (pname) {
-        case GL_VERTEX_ARRAY_POINTER: *out = const_cast<void*>(arrays_.vertex.pointer); return;
-        case GL_NORMAL_ARRAY_POINTER: *out = const_cast<void*>(arrays_.normal.pointer); return;
-        case GL_COLOR_ARRAY_POINTER: *out = const_cast<void*>(arrays_.color.pointer); return;
+        case GL_VERTEX_ARRAY_POINTER:
+            *out = const_cast<void*>(arrays_.vertex.pointer);
+            return;
+        case GL_NORMAL_ARRAY_POINTER:
+            *out = const_cast<void*>(arrays_.normal.pointer);
+            return;
+        case GL_COLOR_ARRAY_POINTER:
+            *out = const_cast<void*>(arrays_.color.pointer);
+            return;
         case GL_TEXTURE_COORD_ARRAY_POINTER:
             *out = const_cast<void*>(arrays_.texCoord.pointer);
             return;
-        case GL_EDGE_FLAG_ARRAY_POINTER: *out = const_cast<void*>(arrays_.edgeFlag.pointer); return;
-        default: return setError(GL_INVALID_ENUM);
+        case GL_EDGE_FLAG_ARRAY_POINTER:
+            *out = const_cast<void*>(arrays_.edgeFlag.pointer);
+            return;
+        default:
+            return setError(GL_INVALID_ENUM);
     }
 }
 

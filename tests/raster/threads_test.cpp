@@ -46,7 +46,9 @@ Rendered render(ThreadPool& pool) {
         st.lineWidth = 3.0f;
         st.pointSize = 5.0f;
         DrawCall dc;
-        dc.topology = pass == 2 ? Topology::Lines : pass == 3 ? Topology::Points : Topology::Triangles;
+        dc.topology = pass == 2   ? Topology::Lines
+                      : pass == 3 ? Topology::Points
+                                  : Topology::Triangles;
         dc.count = uint32_t(pos.size());
         const Result<DrawStats> s = r.draw(fb, st, prog, harness::makeAttribs(pos, &col), dc);
         EXPECT_TRUE(s.ok());
@@ -117,8 +119,7 @@ TEST(Threads, ConcurrentCallersShareAPool) {
     ThreadPool pool(3);
     std::atomic<uint64_t> sum{0};
     auto work = [&] {
-        for (int k = 0; k < 50; ++k)
-            pool.parallelFor(200, [&](uint32_t i) { sum.fetch_add(i); });
+        for (int k = 0; k < 50; ++k) pool.parallelFor(200, [&](uint32_t i) { sum.fetch_add(i); });
     };
     std::thread a(work), b(work);
     a.join();
