@@ -43,3 +43,7 @@ add_test(NAME bench_smoke
 add_test(NAME bench_micro_smoke
   COMMAND micro_bench --benchmark_min_time=0.001 --benchmark_filter=640)
 set_tests_properties(bench_smoke bench_micro_smoke PROPERTIES LABELS bench TIMEOUT 120)
+# Under ASan the Mesa peer's own allocations kept until exit (libOSMesa, LLVM) would fail it
+# as leaks: the same suppressions as the Mesa tests; softgl's code stays checked.
+set_tests_properties(bench_smoke PROPERTIES ENVIRONMENT_MODIFICATION
+  "LSAN_OPTIONS=string_append::suppressions=${PROJECT_SOURCE_DIR}/tests/mesa/lsan.supp")
