@@ -193,7 +193,7 @@ void Context::clear(GLbitfield mask) {
     const Rect* sc = state_.scissorTest ? &state_.scissor : nullptr;
     if (mask & GL_COLOR_BUFFER_BIT) fb_->clearColor(clearColor_, sc, state_.colorWrite);
     if ((mask & GL_DEPTH_BUFFER_BIT) && state_.depthWrite) fb_->clearDepth(clearDepth_, sc);
-    // TODO(#4): stencil and accumulation buffers.
+    // softgl has no stencil or accumulation buffer (docs/GL.md): those bits clear nothing.
 }
 
 void Context::clearColor(float r, float g, float b, float a) {
