@@ -141,8 +141,7 @@ void Context::popClientAttrib() {
         // A buffer deleted since the push cannot come back: its arrays stay orphaned.
         auto alive = [&](GLuint b) { return b == 0 || buffers_.count(b) != 0; };
         arrays_ = f.arrays;
-        for (ClientArray* a : {&arrays_.vertex, &arrays_.normal, &arrays_.color, &arrays_.texCoord,
-                               &arrays_.edgeFlag})
+        for (ClientArray* a : arrays_.all())
             if (!alive(a->buffer)) {
                 a->buffer = 0;
                 a->orphaned = true;

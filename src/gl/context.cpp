@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "gl/attrib_stack.h"
+#include "gl/enums.h"
 #include "gl/fixed_function.h"
 #include "math/transform.h"
 #include "shader/builtin_programs.h"
@@ -116,10 +117,6 @@ std::optional<PolygonMode> toPolygonMode(GLenum m) {
             return std::nullopt;
     }
 }
-
-bool isFace(GLenum f) { return f == GL_FRONT || f == GL_BACK || f == GL_FRONT_AND_BACK; }
-
-bool isPrimitive(GLenum m) { return m <= GL_POLYGON; }  // GL_POINTS (0) .. GL_POLYGON (9)
 
 /// Clamps to [0, 1]; NaN gives 0 (std::clamp would pass NaN through into the state).
 double clamp01(double v) { return v > 0.0 ? (v < 1.0 ? v : 1.0) : 0.0; }
@@ -413,7 +410,7 @@ void Context::blendEquation(GLenum mode) {
 
 void Context::cullFace(GLenum mode) {
     if (!outside()) return;
-    if (!isFace(mode)) return setError(GL_INVALID_ENUM);
+    if (!isFaceEnum(mode)) return setError(GL_INVALID_ENUM);
     cullFace_ = mode;
 }
 
@@ -446,7 +443,7 @@ void Context::pointSize(float size) {
 void Context::polygonMode(GLenum face, GLenum mode) {
     if (!outside()) return;
     const auto m = toPolygonMode(mode);
-    if (!isFace(face) || !m) return setError(GL_INVALID_ENUM);
+    if (!isFaceEnum(face) || !m) return setError(GL_INVALID_ENUM);
     if (face != GL_BACK) {
         polygonModeFront_ = mode;
         state_.polygonModeFront = *m;
@@ -544,7 +541,7 @@ void Context::ortho(double l, double r, double b, double t, double n, double f) 
 
 void Context::begin(GLenum mode) {
     if (!outside()) return;
-    if (!isPrimitive(mode)) return setError(GL_INVALID_ENUM);
+    if (!isPrimitiveMode(mode)) return setError(GL_INVALID_ENUM);
     primitive_ = mode;
     vertices_.clear();
 }

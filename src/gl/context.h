@@ -253,8 +253,10 @@ class Context {
     /// vertex array, unless !requireVertex, or a mapped source buffer). `vertexCount` bounds
     /// the indices the draw may use; buffer-backed arrays lower it to what their store holds.
     bool arraysAttribs(VertexAttribs& attribs, uint32_t vertexCount, bool requireVertex = true);
-    /// Attributes read from arrays for vertex i (ArrayElement), into an ImmediateVertex.
-    ImmediateVertex fetchArrayElement(uint32_t i, RecordedArrays& has);
+    /// Vertex i of arrays `a` (from arraysAttribs) as an ImmediateVertex, the current values
+    /// for the attributes without an array (ArrayElement, and array draws compiled into lists).
+    ImmediateVertex fetchArrayElement(const VertexAttribs& a, uint32_t i,
+                                      RecordedArrays& has) const;
     /// Checks mode/count/type of an array draw; sets the error and returns false when bad.
     bool checkArrayDraw(GLenum mode, GLsizei count);
     const void* resolvePointer(const ClientArray& a) const;

@@ -46,6 +46,7 @@ FixedFunctionProgram::FixedFunctionProgram(const FixedFunctionState& s) : s_(s) 
         rescale_ = len > 0.0f ? 1.0f / len : 1.0f;
     }
     const bool lit = s_.lighting.enabled;
+    if (lit) lights_ = prepareLights(s_.lighting);
     twoSided_ = lit && s_.lighting.twoSide;
     secondary_ = lit && s_.lighting.separateSpecular;
     int n = 4;  // front (or only) primary colour in slots 0..3
@@ -99,12 +100,13 @@ void FixedFunctionProgram::vertex(const VertexAttribs& in, uint32_t index, Verte
         };
         Material scratch;
         const LitColor f = evaluateLighting(
-            l, materialOf(l.front, l.colorMaterial && cmFace != GL_BACK, scratch), e, n);
+            l, lights_, materialOf(l.front, l.colorMaterial && cmFace != GL_BACK, scratch), e, n);
         store(out, 0, &f.primary.x, 4);
         if (frontSecondary_ >= 0) store(out, frontSecondary_, &f.secondary.x, 3);
         if (twoSided_) {
             const LitColor b = evaluateLighting(
-                l, materialOf(l.back, l.colorMaterial && cmFace != GL_FRONT, scratch), e, -n);
+                l, lights_, materialOf(l.back, l.colorMaterial && cmFace != GL_FRONT, scratch), e,
+                -n);
             store(out, back_, &b.primary.x, 4);
             if (backSecondary_ >= 0) store(out, backSecondary_, &b.secondary.x, 3);
         }

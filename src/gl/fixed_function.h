@@ -42,8 +42,9 @@ class FixedFunctionProgram final : public Program {
 
   private:
     FixedFunctionState s_;
-    mat3 normalFromObject_;  ///< transpose(inverse(mat3(modelview)))
-    float rescale_ = 1.0f;   ///< GL_RESCALE_NORMAL factor (GL 1.5 §2.11.3)
+    mat3 normalFromObject_;    ///< transpose(inverse(mat3(modelview)))
+    float rescale_ = 1.0f;     ///< GL_RESCALE_NORMAL factor (GL 1.5 §2.11.3)
+    PreparedLights lights_{};  ///< per-light terms, once per draw
     bool twoSided_ = false;
     bool secondary_ = false;
     // Varying slots; -1 when unused. Colours are 4 floats (secondary 3), texcoords 4, fog 1.

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "gl/context.h"
+#include "gl/enums.h"
 #include "math/mat.h"
 
 namespace sgl::gl {
@@ -24,14 +25,24 @@ float dotClamped(const vec3& a, const vec3& b) { return std::max(dot(a, b), 0.0f
 
 }  // namespace
 
-LitColor evaluateLighting(const LightingState& s, const Material& m, const vec3& eye,
-                          const vec3& n) {
+PreparedLights prepareLights(const LightingState& s) {
+    PreparedLights p;
+    for (size_t i = 0; i < p.size(); ++i) {
+        p[i].spotDirection = normalize(s.lights[i].spotDirection);
+        p[i].spotCosCutoff = std::cos(radians(s.lights[i].spotCutoff));
+    }
+    return p;
+}
+
+LitColor evaluateLighting(const LightingState& s, const PreparedLights& prepared, const Material& m,
+                          const vec3& eye, const vec3& n) {
     // c = e_cm + a_cm * a_cs + sum over lights of
     //     att_i spot_i [a_cm a_cli + (n ⊙ VP_pli) d_cm d_cli + f_i (n ⊙ h_i)^s_rm s_cm s_cli]
     vec3 color = m.emission.xyz() + m.ambient.xyz() * s.modelAmbient.xyz();
     vec3 specularSum(0.0f);
     const vec3 toEye = s.localViewer ? normalize(-eye) : vec3(0, 0, 1);
-    for (const LightSource& l : s.lights) {
+    for (size_t li = 0; li < s.lights.size(); ++li) {
+        const LightSource& l = s.lights[li];
         if (!l.enabled) continue;
         vec3 vp;  // unit vector from the vertex to the light
         float attenuation = 1.0f;
@@ -46,8 +57,8 @@ LitColor evaluateLighting(const LightingState& s, const Material& m, const vec3&
         }
         float spot = 1.0f;
         if (l.spotCutoff != 180.0f) {
-            const float c = dotClamped(-vp, normalize(l.spotDirection));
-            spot = c >= std::cos(radians(l.spotCutoff)) ? std::pow(c, l.spotExponent) : 0.0f;
+            const float c = dotClamped(-vp, prepared[li].spotDirection);
+            spot = c >= prepared[li].spotCosCutoff ? std::pow(c, l.spotExponent) : 0.0f;
         }
         const float k = attenuation * spot;
         if (k == 0.0f) continue;
@@ -96,8 +107,6 @@ void applyColorMaterial(GLenum mode, const vec4& color, Material& m) {
 // ---- Context methods ---------------------------------------------------------------------
 
 namespace {
-
-bool isFaceEnum(GLenum f) { return f == GL_FRONT || f == GL_BACK || f == GL_FRONT_AND_BACK; }
 
 bool isColorMaterialMode(GLenum m) {
     return m == GL_EMISSION || m == GL_AMBIENT || m == GL_DIFFUSE || m == GL_SPECULAR ||

@@ -62,6 +62,15 @@ struct FogState {
     vec4 color{0, 0, 0, 0};
 };
 
+/// What the lighting equation needs of each light that does not depend on the vertex,
+/// computed once per draw (prepareLights) rather than per vertex.
+struct PreparedLight {
+    vec3 spotDirection;   ///< unit length
+    float spotCosCutoff;  ///< cos(spotCutoff); unused when spotCutoff is 180
+};
+using PreparedLights = std::array<PreparedLight, MaxLights>;
+PreparedLights prepareLights(const LightingState& s);
+
 /// The colours the lighting equation gives one vertex for one face.
 struct LitColor {
     vec4 primary;    ///< clamped to [0, 1]
@@ -70,8 +79,8 @@ struct LitColor {
 
 /// GL 1.5 §2.14.1 equation (2.5) for a vertex at eye position `eye` (w divided out) with the
 /// unit eye-space normal `n` (already flipped for back faces) and material `m`.
-LitColor evaluateLighting(const LightingState& s, const Material& m, const vec3& eye,
-                          const vec3& n);
+LitColor evaluateLighting(const LightingState& s, const PreparedLights& prepared, const Material& m,
+                          const vec3& eye, const vec3& n);
 
 /// Applies glColorMaterial: the components `mode` selects take `color`.
 void applyColorMaterial(GLenum mode, const vec4& color, Material& m);

@@ -10,6 +10,7 @@
 #include <new>
 
 #include "gl/context.h"
+#include "gl/enums.h"
 #include "shader/builtin_programs.h"
 
 namespace sgl::gl {
@@ -53,8 +54,6 @@ int typeBytes(GLenum t) {
             return 4;
     }
 }
-
-bool isDrawMode(GLenum m) { return m <= GL_POLYGON; }
 
 /// The bytes between elements of an array (its stride, or the element size when 0).
 size_t strideOf(const ClientArray& a) {
@@ -241,12 +240,10 @@ bool Context::arraysAttribs(VertexAttribs& attribs, uint32_t vertexCount, bool r
     return true;
 }
 
-ImmediateVertex Context::fetchArrayElement(uint32_t i, RecordedArrays& has) {
-    VertexAttribs a;
+ImmediateVertex Context::fetchArrayElement(const VertexAttribs& a, uint32_t i,
+                                           RecordedArrays& has) const {
     ImmediateVertex v{{0, 0, 0, 1}, color_, normal_, edgeFlag_ ? 1.0f : 0.0f, texCoord_};
     has = {};
-    // The other arrays apply even without the vertex array (ArrayElement sets current values).
-    if (!arraysAttribs(a, std::numeric_limits<uint32_t>::max(), false)) return v;
     if (i >= a.vertexCount) return v;
     if (arrays_.vertex.enabled && a.attrib[attrib::Position].data)
         v.position = a.attrib[attrib::Position].fetch(i);
@@ -264,7 +261,11 @@ ImmediateVertex Context::fetchArrayElement(uint32_t i, RecordedArrays& has) {
 void Context::arrayElement(GLint i) {
     if (i < 0) return setError(GL_INVALID_VALUE);
     RecordedArrays has;
-    const ImmediateVertex v = fetchArrayElement(uint32_t(i), has);
+    // The other arrays apply even without the vertex array (ArrayElement sets current values).
+    VertexAttribs a;
+    if (!arraysAttribs(a, std::numeric_limits<uint32_t>::max(), false))
+        return;  // a mapped source buffer: INVALID_OPERATION is set, nothing is issued
+    const ImmediateVertex v = fetchArrayElement(a, uint32_t(i), has);
     const bool vertex = arrays_.vertex.enabled && !arrays_.vertex.orphaned;
     // GL 1.5 §2.8: the enabled arrays' values become current, then the vertex is issued.
     auto apply = [v, has, vertex](Context& c) {
@@ -283,7 +284,7 @@ void Context::arrayElement(GLint i) {
 
 bool Context::checkArrayDraw(GLenum mode, GLsizei count) {
     if (!outside()) return false;
-    if (!isDrawMode(mode)) {
+    if (!isPrimitiveMode(mode)) {
         setError(GL_INVALID_ENUM);
         return false;
     }
@@ -331,7 +332,7 @@ void Context::drawArrays(GLenum mode, GLint first, GLsizei count) {
         std::vector<ImmediateVertex> v;
         RecordedArrays has;
         for (uint64_t i = uint64_t(first); i < end && i < a.vertexCount; ++i)
-            v.push_back(fetchArrayElement(uint32_t(i), has));
+            v.push_back(fetchArrayElement(a, uint32_t(i), has));
         recordCommand([mode, v = std::move(v), has](Context& c) { c.drawRecorded(mode, v, has); });
         if (!compileAndExecute_) return;
     }
@@ -370,7 +371,7 @@ void Context::drawElements(GLenum mode, GLsizei count, GLenum type, const void* 
         RecordedArrays has;
         for (GLsizei i = 0; i < count; ++i) {
             const uint32_t index = readIndex(type, p, size_t(i));
-            if (index < a.vertexCount) v.push_back(fetchArrayElement(index, has));
+            if (index < a.vertexCount) v.push_back(fetchArrayElement(a, index, has));
         }
         recordCommand([mode, v = std::move(v), has](Context& c) { c.drawRecorded(mode, v, has); });
         if (!compileAndExecute_) return;
@@ -459,8 +460,7 @@ void Context::deleteBuffers(GLsizei n, const GLuint* names) {
         // have no storage left and are treated as disabled (ClientArray::orphaned).
         if (arrayBuffer_ == name) arrayBuffer_ = 0;
         if (elementArrayBuffer_ == name) elementArrayBuffer_ = 0;
-        for (ClientArray* a : {&arrays_.vertex, &arrays_.normal, &arrays_.color, &arrays_.texCoord,
-                               &arrays_.edgeFlag})
+        for (ClientArray* a : arrays_.all())
             if (a->buffer == name) {
                 a->buffer = 0;
                 a->orphaned = true;

@@ -6,6 +6,7 @@
 
 #include <GL/gl.h>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -36,6 +37,8 @@ struct BufferObject {
 /// The client arrays of the fixed-function pipeline.
 struct ClientArrays {
     ClientArray vertex, normal, color, texCoord, edgeFlag;
+
+    std::array<ClientArray*, 5> all() { return {&vertex, &normal, &color, &texCoord, &edgeFlag}; }
 };
 
 }  // namespace sgl::gl
