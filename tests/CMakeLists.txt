@@ -31,8 +31,14 @@ softgl_add_test(softgl_raster_test
           raster/bad_input_test.cpp
           raster/state_test.cpp
           raster/threads_test.cpp
+          raster/simd_test.cpp
   LIBS softgl_raster softgl_shader softgl_math softgl_util)
 target_include_directories(softgl_raster_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The SIMD builds of the triangle kernel define nothing outside their own namespaces.
+add_test(NAME raster_kernel_symbols
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/raster/check_kernel_symbols.sh
+          $<TARGET_OBJECTS:softgl_raster>
+  COMMAND_EXPAND_LISTS)
 # --- end of raster oracle tests
 
 # --- Golden images of every catalog entry and end-to-end tests of the softgl command

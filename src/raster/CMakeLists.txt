@@ -1,4 +1,24 @@
+# The triangle kernel (tile_rasterizer_simd.inc) is built once per instruction set; each build
+# lives in its own namespace (sgl::simd_<name>) and is flattened, so no inline function is
+# shared between builds compiled with different -m flags (tests/raster checks the AVX2 object's
+# symbols). -ffp-contract=off keeps a*b+c two roundings in every build: the builds must give
+# the same pixels. The scalar build is kept free of auto-vectorisation: it is the reference.
+set(SOFTGL_KERNEL_SOURCES tile_rasterizer_scalar.cpp tile_rasterizer_vector.cpp)
+set_source_files_properties(tile_rasterizer_scalar.cpp PROPERTIES
+  COMPILE_OPTIONS "-ffp-contract=off;-fno-tree-vectorize;-fno-tree-slp-vectorize")
+set_source_files_properties(tile_rasterizer_vector.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  list(APPEND SOFTGL_KERNEL_SOURCES tile_rasterizer_avx2.cpp)
+  set_source_files_properties(tile_rasterizer_avx2.cpp PROPERTIES
+    COMPILE_OPTIONS "-ffp-contract=off;-mavx2")
+  set(SOFTGL_HAVE_AVX2_BUILD 1)
+else()
+  set(SOFTGL_HAVE_AVX2_BUILD 0)
+endif()
+set_source_files_properties(tile_rasterizer.cpp PROPERTIES
+  COMPILE_DEFINITIONS "SGL_HAVE_AVX2_BUILD=${SOFTGL_HAVE_AVX2_BUILD}")
+
 add_library(softgl_raster STATIC
   binner.cpp clipper.cpp fragment_ops.cpp framebuffer.cpp pipeline.cpp primitive_assembly.cpp
-  setup.cpp tile_rasterizer.cpp vertex_processor.cpp)
+  setup.cpp tile_rasterizer.cpp vertex_processor.cpp ${SOFTGL_KERNEL_SOURCES})
 target_link_libraries(softgl_raster PUBLIC softgl_shader softgl_math softgl_util)

@@ -73,23 +73,6 @@ void blendPixel(const BlendState& b, const vec4& srcIn, uint8_t* dst, const bool
     }
 }
 
-uint32_t earlyDepthTest(const FragmentContext& ctx, int x, int y, uint32_t mask,
-                        const double (&depth)[4], uint32_t (&keys)[4]) {
-    if (!ctx.depthTest || ctx.writesDepth) return mask;
-    const Framebuffer& fb = *ctx.framebuffer;
-    const DepthFormat fmt = fb.depthFormat();
-    const uint32_t* depthBuf = fb.depthKeys();
-    const size_t w = size_t(fb.width());
-    uint32_t pass = 0;
-    for (int i = 0; i < 4; ++i) {
-        if (!(mask & (1u << i))) continue;
-        keys[i] = depthToKey(fmt, depth[i]);
-        const size_t at = size_t(y + (i >> 1)) * w + size_t(x + (i & 1));
-        if (compare(ctx.state->depthFunc, keys[i], depthBuf[at])) pass |= 1u << i;
-    }
-    return pass;
-}
-
 int processQuad(const FragmentContext& ctx, FragmentQuad& quad, const double (&depth)[4],
                 const uint32_t* pretestedKeys) {
     Framebuffer& fb = *ctx.framebuffer;

@@ -30,16 +30,11 @@ struct FragmentContext {
 
 /// Runs the fragment stages for `quad`, whose inputs the rasterizer has filled in, with
 /// quad.mask the coverage and depth[i] the window depth of lane i including polygon offset.
-/// Returns the number of lanes written.
+/// `pretestedKeys`, when given, are the lanes' depth keys after the rasterizer's early depth
+/// test has already reduced quad.mask. Returns the number of lanes written. (The triangle
+/// kernel does the common case, replace without blending, itself: tile_rasterizer_simd.inc.)
 int processQuad(const FragmentContext& ctx, FragmentQuad& quad, const double (&depth)[4],
                 const uint32_t* pretestedKeys = nullptr);
-/// The early depth test alone, before interpolation and shading: the lanes of `mask` whose
-/// depth passes against the buffer, with their keys in `keys`. Returns `mask` unchanged when
-/// the early test does not apply (no depth test, or a program that writes depth).
-uint32_t earlyDepthTest(const FragmentContext& ctx, int x, int y, uint32_t mask,
-                        const double (&depth)[4], uint32_t (&keys)[4]);
-
-
 /// Blends one RGBA fragment (`src`, floats in [0, 1]) over `dst` (RGBA8), GL 4.6 §17.3.6.
 void blendPixel(const BlendState& b, const vec4& src, uint8_t* dst, const bool (&mask)[4]);
 

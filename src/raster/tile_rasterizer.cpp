@@ -2,7 +2,10 @@
 #include "raster/tile_rasterizer.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <cstring>
 
 #include "raster/limits.h"
 #include "raster/vertex_processor.h"
@@ -57,82 +60,6 @@ void interpolate(const VaryingLayout& layout, const float* const* vertex, const 
 double clampDepth(double z) { return z > 0.0 ? (z < 1.0 ? z : 1.0) : 0.0; }
 
 }  // namespace
-
-int rasterizeTriangle(const FragmentContext& ctx, const TriangleSetup& t, const PixelRect& rect) {
-    const PixelRect r = intersect(t.bounds, rect);
-    if (r.empty()) return 0;
-    int written = 0;
-    FragmentQuad quad;
-    quad.gl_FrontFacing = t.frontFacing;
-    const int qx0 = r.x0 & ~1, qy0 = r.y0 & ~1;
-    // Edge values step exactly in int64: E(px + 1, py) = E + a S, E(px, py + 1) = E + b S.
-    int64_t rowE[3];  // at the centre of pixel (qx0, qy) for the current row of quads
-    for (int k = 0; k < 3; ++k)
-        rowE[k] = t.a[k] * (qx0 * S + Half) + t.b[k] * (qy0 * S + Half) + t.c[k];
-    const bool pretest = ctx.depthTest && !ctx.writesDepth;
-    for (int qy = qy0; qy <= r.y1; qy += 2) {
-        int64_t quadE[3] = {rowE[0], rowE[1], rowE[2]};
-        for (int k = 0; k < 3; ++k) rowE[k] += 2 * t.b[k] * S;
-        for (int qx = qx0; qx <= r.x1; qx += 2) {
-            // Edge values at the four pixel centres, exact in int64.
-            int64_t e[3][4];
-            uint32_t mask = 0xf;
-            for (int k = 0; k < 3; ++k) {
-                const int64_t dx = t.a[k] * S, dy = t.b[k] * S;
-                e[k][0] = quadE[k];
-                e[k][1] = quadE[k] + dx;
-                e[k][2] = quadE[k] + dy;
-                e[k][3] = quadE[k] + dx + dy;
-                quadE[k] += 2 * dx;
-                for (int i = 0; i < 4; ++i)
-                    if (e[k][i] + t.bias[k] < 0) mask &= ~(1u << i);
-            }
-            if (!mask) continue;
-            // Lanes outside the rectangle (tile, viewport, scissor) are not covered.
-            if (qx < r.x0) mask &= 0b1010;
-            if (qx + 1 > r.x1) mask &= 0b0101;
-            if (qy < r.y0) mask &= 0b1100;
-            if (qy + 1 > r.y1) mask &= 0b0011;
-            if (!mask) continue;
-            // Screen-space barycentrics and depth, then early depth rejection before the
-            // perspective weights, interpolation and shading (the same result: the test sees
-            // the same buffer either way).
-            double l[3][4], depth[4];
-            for (int i = 0; i < 4; ++i) {
-                for (int k = 0; k < 3; ++k) l[k][i] = double(e[k][i]) * t.invArea2;
-                // Depth relative to vertex 0: the weights of vertices 1 and 2 times the
-                // differences, so a plane of constant depth gives that depth exactly (the
-                // three weights need not sum to exactly 1 in double, and a constant z at a
-                // quantisation tie, like 0.5 at 24 bits, would otherwise round both ways).
-                const double z =
-                    t.z[0] + l[1][i] * (t.z[1] - t.z[0]) + l[2][i] * (t.z[2] - t.z[0]);
-                depth[i] = clampDepth(z + t.depthOffset);
-            }
-            uint32_t keys[4] = {0, 0, 0, 0};
-            if (pretest) {
-                mask = earlyDepthTest(ctx, qx, qy, mask, depth, keys);
-                if (!mask) continue;
-            }
-            float linear[3][4], persp[3][4];
-            for (int i = 0; i < 4; ++i) {
-                double q = 0.0;
-                for (int k = 0; k < 3; ++k) q += l[k][i] * double(t.invW[k]);
-                for (int k = 0; k < 3; ++k) {
-                    linear[k][i] = float(l[k][i]);
-                    persp[k][i] = float(l[k][i] * double(t.invW[k]) / q);
-                }
-                quad.gl_FragCoord[i] = vec4(float(qx + (i & 1)) + 0.5f,
-                                            float(qy + (i >> 1)) + 0.5f, float(depth[i]), float(q));
-            }
-            interpolate<3>(ctx.layout, t.vertex, t.provoking, persp, linear, quad);
-            quad.x = qx;
-            quad.y = qy;
-            quad.mask = mask;
-            written += processQuad(ctx, quad, depth, pretest ? keys : nullptr);
-        }
-    }
-    return written;
-}
 
 namespace {
 
@@ -295,6 +222,95 @@ int rasterizePoint(const FragmentContext& ctx, const PointSetup& p, const PixelR
         for (int x = std::max(x0, r.x0); x <= std::min(x1, r.x1); ++x)
             written += shadeSingle(ctx, x, y, p.frontFacing, vertex, p.vertex, 1, param, quad);
     return written;
+}
+
+// ---- The triangle kernel's builds (tile_rasterizer_simd.inc) and the choice between them.
+
+namespace simd_scalar {
+int rasterizeTriangle(const FragmentContext&, const TriangleSetup&, const PixelRect&);
+}
+namespace simd_vector {
+int rasterizeTriangle(const FragmentContext&, const TriangleSetup&, const PixelRect&);
+}
+#if SGL_HAVE_AVX2_BUILD
+namespace simd_avx2 {
+int rasterizeTriangle(const FragmentContext&, const TriangleSetup&, const PixelRect&);
+}
+#endif
+
+namespace {
+
+using TriangleKernel = int (*)(const FragmentContext&, const TriangleSetup&, const PixelRect&);
+
+TriangleKernel kernelOf(SimdTarget t) {
+    switch (t) {
+        case SimdTarget::Scalar: return simd_scalar::rasterizeTriangle;
+        case SimdTarget::Vector: return simd_vector::rasterizeTriangle;
+        case SimdTarget::Avx2:
+#if SGL_HAVE_AVX2_BUILD
+            return simd_avx2::rasterizeTriangle;
+#else
+            return nullptr;
+#endif
+    }
+    return nullptr;
+}
+
+SimdTarget bestTarget() {
+    if (simdTargetSupported(SimdTarget::Avx2)) return SimdTarget::Avx2;
+    return SimdTarget::Vector;
+}
+
+SimdTarget initialTarget() {
+    const char* env = std::getenv("SOFTGL_SIMD");
+    if (env && *env) {
+        for (SimdTarget t : {SimdTarget::Scalar, SimdTarget::Vector, SimdTarget::Avx2})
+            if (std::strcmp(env, simdTargetName(t)) == 0 && simdTargetSupported(t)) return t;
+        // An unknown or unsupported name falls back to the best build (documented).
+    }
+    return bestTarget();
+}
+
+std::atomic<int>& currentTarget() {
+    static std::atomic<int> t{int(initialTarget())};
+    return t;
+}
+
+}  // namespace
+
+const char* simdTargetName(SimdTarget t) {
+    switch (t) {
+        case SimdTarget::Scalar: return "scalar";
+        case SimdTarget::Vector: return "vector";
+        case SimdTarget::Avx2: return "avx2";
+    }
+    return "?";
+}
+
+bool simdTargetSupported(SimdTarget t) {
+    switch (t) {
+        case SimdTarget::Scalar:
+        case SimdTarget::Vector: return true;
+        case SimdTarget::Avx2:
+#if SGL_HAVE_AVX2_BUILD
+            return __builtin_cpu_supports("avx2");
+#else
+            return false;
+#endif
+    }
+    return false;
+}
+
+SimdTarget simdTarget() { return SimdTarget(currentTarget().load(std::memory_order_relaxed)); }
+
+bool setSimdTarget(SimdTarget t) {
+    if (!simdTargetSupported(t)) return false;
+    currentTarget().store(int(t), std::memory_order_relaxed);
+    return true;
+}
+
+int rasterizeTriangle(const FragmentContext& ctx, const TriangleSetup& t, const PixelRect& rect) {
+    return kernelOf(simdTarget())(ctx, t, rect);
 }
 
 }  // namespace sgl

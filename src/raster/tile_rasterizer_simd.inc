@@ -1,0 +1,243 @@
+// SPDX-License-Identifier: MIT
+// Stage 6's triangle kernel, compiled once per instruction-set build (tile_rasterizer_scalar,
+// _vector and _avx2.cpp define SGL_SIMD_NS and include this file; tile_rasterizer.cpp picks
+// one at run time). One lane of util/simd.h per fragment of a 2x2 quad.
+//
+// Every value is computed with the same IEEE operations in the same order as a plain loop over
+// the four fragments would, so all builds give the same pixels (tests/raster/simd_test):
+// - edge values are integers below 2^50 in magnitude (limits.h: snapped coordinates in 24
+//   bits), so doubles hold them, their steps and their sums exactly, and the coverage test
+//   E + bias >= 0 is the exact integer test;
+// - barycentrics, depth and the perspective weights are the double expressions of
+//   docs/ARCHITECTURE.md ("Interpolation"), rounded to float only where stored.
+#include <cstring>
+
+#include "raster/limits.h"
+#include "raster/tile_rasterizer.h"
+#include "raster/vertex_processor.h"
+#include "util/simd.h"
+
+namespace sgl::SGL_SIMD_NS {
+
+namespace {
+
+constexpr int64_t S = SubPixelScale;
+constexpr int64_t Half = SubPixelScale / 2;
+
+// The per-lane depth test: compare(f, incoming, stored) of raster/state.h for each lane.
+SGL_SIMD_INLINE uint32_t depthPass(CompareFunc f, U4 key, U4 stored) {
+    switch (f) {
+        case CompareFunc::Never: return 0;
+        case CompareFunc::Less: return movemask(key < stored);
+        case CompareFunc::Equal: return movemask(key == stored);
+        case CompareFunc::LessEqual: return movemask(key <= stored);
+        case CompareFunc::Greater: return movemask(key > stored);
+        case CompareFunc::NotEqual: return movemask(key != stored);
+        case CompareFunc::GreaterEqual: return movemask(key >= stored);
+        case CompareFunc::Always: return 0xf;
+    }
+    return 0;
+}
+
+// depthToKey (depth_format.h) of window depths already clamped to [0, 1].
+SGL_SIMD_INLINE U4 depthKeys(DepthFormat fmt, D4 z) {
+    // n = nearbyint(z * (2^N - 1)) < 2^32: z * (2^N - 1) + 2^52 rounds to n + 2^52 (ties to
+    // even, as nearbyint), whose bit pattern is 0x4330'0000'0000'0000 + n.
+    switch (fmt) {
+        case DepthFormat::D16:
+            return convert<uint32_t>(bitcast<uint64_t>(z * D4::splat(65535.0) +
+                                                       D4::splat(4503599627370496.0)));
+        case DepthFormat::D24S8:
+            return convert<uint32_t>(bitcast<uint64_t>(z * D4::splat(16777215.0) +
+                                                       D4::splat(4503599627370496.0)));
+        case DepthFormat::D32F: return bitcast<uint32_t>(convert<float>(z));
+        case DepthFormat::None: break;
+    }
+    return U4::splat(0);
+}
+
+// floatToUnorm8 (framebuffer.h) of one RGBA colour, packed as the bytes r, g, b, a.
+SGL_SIMD_INLINE uint32_t packUnorm8(const vec4& c) {
+    const F4 v = roundNonNegative(clamp01(F4::of(c.x, c.y, c.z, c.w)) * F4::splat(255.0f));
+    const I4 u = convert<int32_t>(v);
+    return uint32_t(u[0]) | uint32_t(u[1]) << 8 | uint32_t(u[2]) << 16 | uint32_t(u[3]) << 24;
+}
+
+// How each varying of a triangle is interpolated: v0 + w1 (v1 - v0) + w2 (v2 - v0) with
+// perspective (Smooth) or screen-space (NoPerspective) weights, or the provoking vertex's value.
+struct VaryingPlan {
+    int count = 0;
+    bool persp = false, linear = false;
+    Interpolation mode[MaxVaryings];
+    float base[MaxVaryings], d1[MaxVaryings], d2[MaxVaryings];
+
+    void prepare(const VaryingLayout& layout, const TriangleSetup& t) {
+        count = layout.count;
+        for (int v = 0; v < count; ++v) {
+            const int k = ShadedVertices::VaryingOffset + v;
+            mode[v] = layout.interpolation[size_t(v)];
+            if (mode[v] == Interpolation::Flat) {
+                base[v] = t.provoking[k];
+                d1[v] = d2[v] = 0.0f;
+                continue;
+            }
+            persp |= mode[v] == Interpolation::Smooth;
+            linear |= mode[v] == Interpolation::NoPerspective;
+            base[v] = t.vertex[0][k];
+            d1[v] = t.vertex[1][k] - t.vertex[0][k];
+            d2[v] = t.vertex[2][k] - t.vertex[0][k];
+        }
+    }
+
+    SGL_SIMD_INLINE void apply(F4 p1, F4 p2, F4 s1, F4 s2, FragmentQuad& quad) const {
+        for (int v = 0; v < count; ++v) {
+            F4 r = F4::splat(base[v]);
+            if (mode[v] == Interpolation::Smooth)
+                r = r + p1 * F4::splat(d1[v]) + p2 * F4::splat(d2[v]);
+            else if (mode[v] == Interpolation::NoPerspective)
+                r = r + s1 * F4::splat(d1[v]) + s2 * F4::splat(d2[v]);
+            r.store(quad.varyings[v]);
+        }
+    }
+};
+
+}  // namespace
+
+__attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const TriangleSetup& t,
+                                               const PixelRect& rect) {
+    const PixelRect r = intersect(t.bounds, rect);
+    if (r.empty()) return 0;
+    Framebuffer& fb = *ctx.framebuffer;
+    const DepthFormat fmt = fb.depthFormat();
+    uint32_t* const depthBuf = fmt != DepthFormat::None ? fb.depthKeys() : nullptr;
+    const size_t fbw = size_t(fb.width());
+    const CompareFunc depthFunc = ctx.state->depthFunc;
+    const bool pretest = ctx.depthTest && !ctx.writesDepth;
+    // The fragment operations done here rather than in processQuad: replace colour and depth,
+    // no blending, all channels written, depth from the rasterizer.
+    const bool fast = !ctx.blend && ctx.colorWriteAll && !ctx.writesDepth;
+
+    VaryingPlan plan;
+    plan.prepare(ctx.layout, t);
+    FragmentQuad quad;
+    quad.gl_FrontFacing = t.frontFacing;
+
+    const int qx0 = r.x0 & ~1, qy0 = r.y0 & ~1;
+    // Edge k at the four lanes of the quad at (qx, qy) is E_k(qx, qy) + laneE[k]; stepping by a
+    // quad adds 2 a S (x) or 2 b S (y). All exact (see the top of the file).
+    D4 laneE[3], thr[3];
+    double stepX[3], stepY[3], rowE[3];
+    for (int k = 0; k < 3; ++k) {
+        const double dx = double(t.a[k] * S), dy = double(t.b[k] * S);
+        laneE[k] = D4::of(0.0, dx, dy, dx + dy);
+        thr[k] = D4::splat(double(-t.bias[k]));  // E + bias >= 0  <=>  E >= -bias
+        stepX[k] = 2.0 * dx;
+        stepY[k] = 2.0 * dy;
+        rowE[k] = double(t.a[k] * (qx0 * S + Half) + t.b[k] * (qy0 * S + Half) + t.c[k]);
+    }
+    const D4 invArea2 = D4::splat(t.invArea2);
+    const D4 z0 = D4::splat(t.z[0]), dz1 = D4::splat(t.z[1] - t.z[0]),
+             dz2 = D4::splat(t.z[2] - t.z[0]), depthOffset = D4::splat(t.depthOffset);
+    const D4 w0 = D4::splat(double(t.invW[0])), w1 = D4::splat(double(t.invW[1])),
+             w2 = D4::splat(double(t.invW[2]));
+    const F4 laneX = F4::of(0.5f, 1.5f, 0.5f, 1.5f), laneY = F4::of(0.5f, 0.5f, 1.5f, 1.5f);
+
+    int written = 0;
+    for (int qy = qy0; qy <= r.y1; qy += 2) {
+        double qe[3] = {rowE[0], rowE[1], rowE[2]};
+        for (int k = 0; k < 3; ++k) rowE[k] += stepY[k];
+        // Lanes outside the rectangle (tile, viewport, scissor) are not covered.
+        uint32_t rowMask = 0xf;
+        if (qy < r.y0) rowMask &= 0b1100;
+        if (qy + 1 > r.y1) rowMask &= 0b0011;
+        const size_t row0 = size_t(qy) * fbw, row1 = row0 + fbw;
+        const F4 fragY = F4::splat(float(qy)) + laneY;
+        for (int qx = qx0; qx <= r.x1; qx += 2) {
+            const D4 e0 = D4::splat(qe[0]) + laneE[0];
+            const D4 e1 = D4::splat(qe[1]) + laneE[1];
+            const D4 e2 = D4::splat(qe[2]) + laneE[2];
+            for (int k = 0; k < 3; ++k) qe[k] += stepX[k];
+            uint32_t mask = movemask((e0 >= thr[0]) & (e1 >= thr[1]) & (e2 >= thr[2])) & rowMask;
+            if (!mask) continue;
+            if (qx < r.x0) mask &= 0b1010;
+            if (qx + 1 > r.x1) mask &= 0b0101;
+            if (!mask) continue;
+            // All four lanes inside the rectangle: the quad's pixels may be read and written
+            // as a block (no lane is outside the framebuffer or in another thread's tile).
+            const bool whole = rowMask == 0xf && qx >= r.x0 && qx + 1 <= r.x1;
+
+            // Screen-space barycentrics and depth, then early depth rejection before the
+            // perspective weights, interpolation and shading (the same result: the test sees
+            // the same buffer either way). Depth is taken relative to vertex 0, so a plane of
+            // constant depth gives that depth exactly (the three weights need not sum to 1).
+            const D4 l1 = e1 * invArea2, l2 = e2 * invArea2;
+            const D4 depth = clamp01(z0 + l1 * dz1 + l2 * dz2 + depthOffset);
+            U4 keys = U4::splat(0), stored = U4::splat(0);
+            if (pretest) {
+                keys = depthKeys(fmt, depth);
+                if (whole) {
+                    stored = U4::of(depthBuf[row0 + size_t(qx)], depthBuf[row0 + size_t(qx) + 1],
+                                    depthBuf[row1 + size_t(qx)], depthBuf[row1 + size_t(qx) + 1]);
+                } else {
+                    uint32_t s[4] = {0, 0, 0, 0};
+                    for (int i = 0; i < 4; ++i)
+                        if (mask & (1u << i))
+                            s[i] = depthBuf[(i >> 1 ? row1 : row0) + size_t(qx + (i & 1))];
+                    stored = U4::load(s);
+                }
+                mask &= depthPass(depthFunc, keys, stored);
+                if (!mask) continue;
+            }
+
+            // Perspective-correct weights w_k = l_k / w_clip,k / sum_j l_j / w_clip,j (only
+            // those of vertices 1 and 2 are used), gl_FragCoord.w = that sum.
+            const D4 l0 = e0 * invArea2;
+            const D4 q = l0 * w0 + l1 * w1 + l2 * w2;
+            F4 p1 = F4::splat(0.0f), p2 = p1, s1 = p1, s2 = p1;
+            if (plan.persp) {
+                p1 = convert<float>(l1 * w1 / q);
+                p2 = convert<float>(l2 * w2 / q);
+            }
+            if (plan.linear) {
+                s1 = convert<float>(l1);
+                s2 = convert<float>(l2);
+            }
+            plan.apply(p1, p2, s1, s2, quad);
+            const F4 fragX = F4::splat(float(qx)) + laneX;
+            const F4 fz = convert<float>(depth), fw = convert<float>(q);
+            for (int i = 0; i < 4; ++i) quad.gl_FragCoord[i] = vec4(fragX[i], fragY[i], fz[i], fw[i]);
+            quad.x = qx;
+            quad.y = qy;
+            quad.mask = mask;
+
+            if (!fast) {
+                double d[4];
+                uint32_t k[4];
+                for (int i = 0; i < 4; ++i) {
+                    d[i] = depth[i];
+                    k[i] = keys[i];
+                }
+                written += processQuad(ctx, quad, d, pretest ? k : nullptr);
+                continue;
+            }
+            for (int i = 0; i < 4; ++i) quad.gl_FragDepth[i] = quad.gl_FragCoord[i].z;
+            ctx.program->fragment(quad);
+            mask &= quad.mask;  // a shader may only remove coverage
+            if (!mask) continue;
+            if (ctx.depthWrite) {
+                for (int i = 0; i < 4; ++i)
+                    if (mask & (1u << i))
+                        depthBuf[(i >> 1 ? row1 : row0) + size_t(qx + (i & 1))] = keys[i];
+            }
+            for (int i = 0; i < 4; ++i) {
+                if (!(mask & (1u << i))) continue;
+                const uint32_t px = packUnorm8(quad.gl_FragColor[i]);
+                std::memcpy(fb.color(qx + (i & 1), qy + (i >> 1)), &px, 4);
+            }
+            written += popcount4(mask);
+        }
+    }
+    return written;
+}
+
+}  // namespace sgl::SGL_SIMD_NS

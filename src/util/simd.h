@@ -1,0 +1,245 @@
+// SPDX-License-Identifier: MIT
+// A thin 4-lane type for the hot loops: one lane per fragment of a 2x2 quad. Each operation is
+// the IEEE operation of its scalar counterpart applied lane by lane, so every build of the
+// same source (plain C++ loops, SSE2, AVX2) gives bit-identical results (issue #5); there is
+// no fused multiply-add and no approximate reciprocal here.
+//
+// The including translation unit picks the build:
+//   SGL_SIMD_NS      the namespace the types live in (one per build, so that builds with
+//                    different instruction sets never share an inline function: see
+//                    raster/CMakeLists.txt); default simd_native.
+//   SGL_SIMD_SCALAR  1: lanes are plain arrays and loops (the scalar reference path);
+//                    otherwise GCC/Clang vector extensions, lowered to whatever the target
+//                    flags allow (-msse2 by default on x86-64, -mavx2 for the AVX2 build).
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
+#ifndef SGL_SIMD_NS
+#define SGL_SIMD_NS simd_native
+#endif
+#ifndef SGL_SIMD_SCALAR
+#define SGL_SIMD_SCALAR 0
+#endif
+
+#define SGL_SIMD_INLINE inline __attribute__((always_inline))
+
+namespace sgl::SGL_SIMD_NS {
+
+template <class T>
+struct LaneInt;
+template <>
+struct LaneInt<float> { using type = int32_t; };
+template <>
+struct LaneInt<double> { using type = int64_t; };
+template <>
+struct LaneInt<int32_t> { using type = int32_t; };
+template <>
+struct LaneInt<uint32_t> { using type = int32_t; };
+template <>
+struct LaneInt<int64_t> { using type = int64_t; };
+template <>
+struct LaneInt<uint64_t> { using type = int64_t; };
+
+/// Four lanes of T. Comparisons give a Lanes of same-width signed integers, -1 (all bits) where
+/// true and 0 where false, as the vector extensions do.
+template <class T>
+struct Lanes {
+#if SGL_SIMD_SCALAR
+    T v[4];
+    SGL_SIMD_INLINE T operator[](int i) const { return v[i]; }
+#else
+    typedef T Raw __attribute__((vector_size(4 * sizeof(T))));
+    Raw v;
+    SGL_SIMD_INLINE T operator[](int i) const { return v[i]; }
+#endif
+    using Mask = Lanes<typename LaneInt<T>::type>;
+
+    static SGL_SIMD_INLINE Lanes of(T a, T b, T c, T d) {
+        Lanes r;
+#if SGL_SIMD_SCALAR
+        r.v[0] = a;
+        r.v[1] = b;
+        r.v[2] = c;
+        r.v[3] = d;
+#else
+        r.v = Raw{a, b, c, d};
+#endif
+        return r;
+    }
+    static SGL_SIMD_INLINE Lanes splat(T x) { return of(x, x, x, x); }
+    static SGL_SIMD_INLINE Lanes load(const T* p) {
+        Lanes r;
+        std::memcpy(&r.v, p, sizeof r.v);
+        return r;
+    }
+    SGL_SIMD_INLINE void store(T* p) const { std::memcpy(p, &v, sizeof v); }
+};
+
+using F4 = Lanes<float>;
+using D4 = Lanes<double>;
+using I4 = Lanes<int32_t>;
+using U4 = Lanes<uint32_t>;
+using L4 = Lanes<int64_t>;
+using UL4 = Lanes<uint64_t>;
+
+#if SGL_SIMD_SCALAR
+#define SGL_SIMD_BINOP(op)                                                        \
+    template <class T>                                                            \
+    SGL_SIMD_INLINE Lanes<T> operator op(Lanes<T> a, Lanes<T> b) {                \
+        Lanes<T> r;                                                               \
+        for (int i = 0; i < 4; ++i) r.v[i] = T(a.v[i] op b.v[i]);                 \
+        return r;                                                                 \
+    }
+#define SGL_SIMD_CMPOP(op)                                                                \
+    template <class T>                                                                    \
+    SGL_SIMD_INLINE typename Lanes<T>::Mask operator op(Lanes<T> a, Lanes<T> b) {         \
+        typename Lanes<T>::Mask r;                                                        \
+        for (int i = 0; i < 4; ++i) r.v[i] = (a.v[i] op b.v[i]) ? -1 : 0;                 \
+        return r;                                                                         \
+    }
+#else
+#define SGL_SIMD_BINOP(op)                                                        \
+    template <class T>                                                            \
+    SGL_SIMD_INLINE Lanes<T> operator op(Lanes<T> a, Lanes<T> b) {                \
+        return {a.v op b.v};                                                      \
+    }
+#define SGL_SIMD_CMPOP(op)                                                                \
+    template <class T>                                                                    \
+    SGL_SIMD_INLINE typename Lanes<T>::Mask operator op(Lanes<T> a, Lanes<T> b) {         \
+        return {(typename Lanes<T>::Mask::Raw)(a.v op b.v)};                              \
+    }
+#endif
+SGL_SIMD_BINOP(+)
+SGL_SIMD_BINOP(-)
+SGL_SIMD_BINOP(*)
+SGL_SIMD_BINOP(/)
+SGL_SIMD_BINOP(&)
+SGL_SIMD_BINOP(|)
+SGL_SIMD_BINOP(^)
+SGL_SIMD_CMPOP(<)
+SGL_SIMD_CMPOP(<=)
+SGL_SIMD_CMPOP(>)
+SGL_SIMD_CMPOP(>=)
+SGL_SIMD_CMPOP(==)
+SGL_SIMD_CMPOP(!=)
+#undef SGL_SIMD_BINOP
+#undef SGL_SIMD_CMPOP
+
+template <class T>
+SGL_SIMD_INLINE Lanes<T> operator-(Lanes<T> a) {
+    return Lanes<T>::splat(T(0)) - a;
+}
+
+/// The lanes of `a` reinterpreted as U (same total size).
+template <class U, class T>
+SGL_SIMD_INLINE Lanes<U> bitcast(Lanes<T> a) {
+    static_assert(sizeof(U) == sizeof(T));
+    Lanes<U> r;
+    std::memcpy(&r.v, &a.v, sizeof r.v);
+    return r;
+}
+
+/// Lane-wise value conversion, as the scalar cast U(x) (IEEE round to nearest for
+/// double -> float; truncation for float -> int, so callers round first).
+template <class U, class T>
+SGL_SIMD_INLINE Lanes<U> convert(Lanes<T> a) {
+#if SGL_SIMD_SCALAR
+    Lanes<U> r;
+    for (int i = 0; i < 4; ++i) r.v[i] = U(a.v[i]);
+    return r;
+#else
+    return {__builtin_convertvector(a.v, typename Lanes<U>::Raw)};
+#endif
+}
+
+/// m ? a : b per lane; m lanes are all ones or all zeros.
+template <class T>
+SGL_SIMD_INLINE Lanes<T> select(typename Lanes<T>::Mask m, Lanes<T> a, Lanes<T> b) {
+    using M = typename Lanes<T>::Mask;
+    const M ai = bitcast<typename LaneInt<T>::type>(a), bi = bitcast<typename LaneInt<T>::type>(b);
+    return bitcast<T>(M((m & ai) | ((m ^ M::splat(-1)) & bi)));
+}
+
+/// Bit i set when lane i of m is true (its sign bit is set).
+template <class I>
+SGL_SIMD_INLINE uint32_t movemask(Lanes<I> m) {
+#if !SGL_SIMD_SCALAR && defined(__AVX__)
+    if constexpr (sizeof(I) == 8)
+        return uint32_t(_mm256_movemask_pd((__m256d)m.v));
+    else
+        return uint32_t(_mm_movemask_ps((__m128)m.v));
+#elif !SGL_SIMD_SCALAR && defined(__SSE2__)
+    if constexpr (sizeof(I) == 8) {
+        __m128d h[2];
+        std::memcpy(h, &m.v, sizeof h);
+        return uint32_t(_mm_movemask_pd(h[0]) | (_mm_movemask_pd(h[1]) << 2));
+    } else {
+        return uint32_t(_mm_movemask_ps((__m128)m.v));
+    }
+#else
+    uint32_t r = 0;
+    for (int i = 0; i < 4; ++i) r |= (m[i] < 0 ? 1u : 0u) << i;
+    return r;
+#endif
+}
+
+/// Lanes set in `bits` (bit i for lane i) as a mask of width like T's.
+template <class T>
+SGL_SIMD_INLINE typename Lanes<T>::Mask maskFromBits(uint32_t bits) {
+    using M = typename Lanes<T>::Mask;
+    using I = typename LaneInt<T>::type;
+    return M::of(bits & 1 ? I(-1) : I(0), bits & 2 ? I(-1) : I(0), bits & 4 ? I(-1) : I(0),
+                 bits & 8 ? I(-1) : I(0));
+}
+
+/// Square root per lane (IEEE, correctly rounded, as std::sqrt).
+SGL_SIMD_INLINE F4 sqrt(F4 a) {
+#if !SGL_SIMD_SCALAR && defined(__SSE2__)
+    return {(F4::Raw)_mm_sqrt_ps((__m128)a.v)};
+#else
+    F4 r;
+    for (int i = 0; i < 4; ++i) r.v[i] = __builtin_sqrtf(a[i]);
+    return r;
+#endif
+}
+
+/// std::min / std::max semantics per lane: min(a, b) = b < a ? b : a.
+template <class T>
+SGL_SIMD_INLINE Lanes<T> min(Lanes<T> a, Lanes<T> b) {
+    return select<T>(b < a, b, a);
+}
+template <class T>
+SGL_SIMD_INLINE Lanes<T> max(Lanes<T> a, Lanes<T> b) {
+    return select<T>(a < b, b, a);
+}
+
+/// x clamped to [0, 1] with NaN going to 0: x > 0 ? (x < 1 ? x : 1) : 0.
+template <class T>
+SGL_SIMD_INLINE Lanes<T> clamp01(Lanes<T> x) {
+    const Lanes<T> zero = Lanes<T>::splat(T(0)), one = Lanes<T>::splat(T(1));
+    return select<T>(x > zero, select<T>(x < one, x, one), zero);
+}
+
+/// std::nearbyint in the default rounding mode (to nearest, ties to even) for 0 <= x < 2^52:
+/// adding 2^52 leaves no fraction bits, so the addition itself rounds; subtracting it back is
+/// exact.
+SGL_SIMD_INLINE D4 roundNonNegative(D4 x) {
+    const D4 big = D4::splat(4503599627370496.0);
+    return (x + big) - big;
+}
+/// The same for floats, 0 <= x < 2^23.
+SGL_SIMD_INLINE F4 roundNonNegative(F4 x) {
+    const F4 big = F4::splat(8388608.0f);
+    return (x + big) - big;
+}
+
+/// Sum of the lanes of a mask's set bits.
+SGL_SIMD_INLINE int popcount4(uint32_t bits) { return __builtin_popcount(bits & 0xfu); }
+
+}  // namespace sgl::SGL_SIMD_NS

@@ -1,0 +1,29 @@
+#!/bin/sh
+# The triangle kernel's builds are compiled with different -m flags (src/raster/CMakeLists.txt).
+# An inline function emitted out of line by the AVX2 build could be picked by the linker for
+# every caller and then crash a CPU without AVX2, so each build's object may define only
+# symbols of its own namespace sgl::simd_<build>. Arguments: the objects of softgl_raster.
+status=0
+found=0
+for obj in "$@"; do
+    case "$obj" in
+        *tile_rasterizer_scalar.cpp.o) ns=simd_scalar ;;
+        *tile_rasterizer_vector.cpp.o) ns=simd_vector ;;
+        *tile_rasterizer_avx2.cpp.o) ns=simd_avx2 ;;
+        *) continue ;;
+    esac
+    found=$((found + 1))
+    # Externally visible definitions: upper-case nm types (T, W, V, D, B, R, ...).
+    bad=$(nm -C --defined-only "$obj" | awk '$2 ~ /^[A-Z]$/' | grep -v "sgl::$ns::")
+    if [ -n "$bad" ]; then
+        echo "$obj defines symbols outside sgl::$ns:"
+        echo "$bad"
+        status=1
+    fi
+done
+if [ "$found" -lt 2 ]; then
+    echo "expected the kernel objects among the arguments, found $found"
+    exit 1
+fi
+[ $status -eq 0 ] && echo "kernel objects checked: $found"
+exit $status

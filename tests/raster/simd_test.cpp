@@ -1,0 +1,195 @@
+// SPDX-License-Identifier: MIT
+// Determinism across SIMD builds (issue #5): the triangle kernel's scalar, vector and AVX2
+// builds (raster/tile_rasterizer_simd.inc) give bit-identical colour, depth and statistics.
+// Each scene varies what the kernel branches on: depth format and function, depth writes,
+// polygon offset, blending and colour masks (the processQuad path), each interpolation mode,
+// gl_FragCoord, discard, a scissor rectangle with odd edges, and perspective (w != 1).
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "raster/pipeline.h"
+#include "raster/tile_rasterizer.h"
+#include "reference_raster.h"
+
+namespace sgl {
+namespace {
+
+// Colours from every input the kernel computes: varyings, gl_FragCoord (x, y, z, w) and the
+// facing; discards lanes whose first varying is above 0.8 when `discard` is set.
+class ProbeProgram final : public Program {
+public:
+    Interpolation interpolation = Interpolation::Smooth;
+    bool discard = false;
+
+    VaryingLayout layout() const override {
+        VaryingLayout l;
+        l.count = 4;
+        l.set(0, 4, interpolation);
+        return l;
+    }
+    void vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const override {
+        out.gl_Position = in.attrib[0].fetch(index);
+        const vec4 v = in.attrib[1].fetch(index);
+        for (int k = 0; k < 4; ++k) out.varyings[k] = v[k];
+    }
+    void fragment(FragmentQuad& q) const override {
+        for (int i = 0; i < 4; ++i) {
+            const vec4& f = q.gl_FragCoord[i];
+            q.gl_FragColor[i] = vec4(q.varying(0, i) * 0.5f + f.z * 0.5f,
+                                     q.varying(1, i) + f.w * 0.25f,
+                                     q.varying(2, i) * (q.gl_FrontFacing ? 1.0f : 0.5f),
+                                     q.varying(3, i) + float(int(f.x + f.y) % 7) / 64.0f);
+            if (discard && q.varying(0, i) > 0.8f) q.discard(i);
+        }
+    }
+    bool mayDiscard() const override { return discard; }
+};
+
+struct Scene {
+    DepthFormat format = DepthFormat::D24S8;
+    CompareFunc func = CompareFunc::Less;
+    bool depthTest = true, depthWrite = true, blend = false, colorMask = false;
+    bool offset = false, scissor = false, discard = false;
+    Interpolation interpolation = Interpolation::Smooth;
+};
+
+struct Rendered {
+    std::vector<uint8_t> color;
+    std::vector<uint32_t> depth;
+    uint64_t fragments = 0;
+};
+
+Rendered render(const Scene& sc) {
+    constexpr int W = 203, H = 141;  // odd: quads straddle the right and top edges
+    Framebuffer fb = std::move(Framebuffer::create(W, H, sc.format).value());
+    fb.clearColor(vec4(0.1f, 0.2f, 0.3f, 0.4f));
+    if (sc.format != DepthFormat::None) fb.clearDepth(sc.func == CompareFunc::Greater ? 0.0 : 1.0);
+    ThreadPool pool(2);
+    Renderer r;
+    r.setThreadPool(&pool);
+    PipelineState st = harness::fullViewport(fb);
+    st.depthTest = sc.depthTest;
+    st.depthFunc = sc.func;
+    st.depthWrite = sc.depthWrite;
+    st.blend.enabled = sc.blend;
+    st.blend.srcRgb = st.blend.srcAlpha = BlendFactor::SrcAlpha;
+    st.blend.dstRgb = st.blend.dstAlpha = BlendFactor::OneMinusSrcAlpha;
+    if (sc.colorMask) st.colorWrite[1] = false;
+    if (sc.offset) st.polygonOffset = {.factor = 1.5f, .units = 2.0f, .fill = true};
+    if (sc.scissor) {
+        st.scissorTest = true;
+        st.scissor = {17, 9, 151, 97};
+    }
+    ProbeProgram prog;
+    prog.interpolation = sc.interpolation;
+    prog.discard = sc.discard;
+    std::mt19937 rng(2026);
+    std::uniform_real_distribution<float> u(-1.3f, 1.3f), c(0.0f, 1.0f), w(0.4f, 3.0f);
+    std::vector<vec4> pos, col;
+    for (int i = 0; i < 3 * 400; ++i) {
+        const float ww = w(rng);  // perspective: clip w differs per vertex
+        pos.push_back(vec4(u(rng) * ww, u(rng) * ww, u(rng) * 0.9f * ww, ww));
+        col.push_back(vec4(c(rng), c(rng), c(rng), c(rng)));
+    }
+    // Large triangles too, covering whole tiles and quads.
+    for (int i = 0; i < 3 * 6; ++i) {
+        pos.push_back(vec4(u(rng) * 3.0f, u(rng) * 3.0f, u(rng) * 0.5f, 1.0f));
+        col.push_back(vec4(c(rng), c(rng), c(rng), c(rng)));
+    }
+    DrawCall dc;
+    dc.count = uint32_t(pos.size());
+    const Result<DrawStats> s = r.draw(fb, st, prog, harness::makeAttribs(pos, &col), dc);
+    EXPECT_TRUE(s.ok());
+    Rendered out;
+    if (s.ok()) out.fragments = s->fragments;
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const uint8_t* p = fb.color(x, y);
+            out.color.insert(out.color.end(), p, p + 4);
+            out.depth.push_back(sc.format != DepthFormat::None ? fb.depthKey(x, y) : 0u);
+        }
+    return out;
+}
+
+std::vector<Scene> scenes() {
+    std::vector<Scene> v;
+    for (DepthFormat f : {DepthFormat::D16, DepthFormat::D24S8, DepthFormat::D32F})
+        for (CompareFunc c : {CompareFunc::Less, CompareFunc::LessEqual, CompareFunc::Greater,
+                              CompareFunc::NotEqual, CompareFunc::Always}) {
+            Scene s;
+            s.format = f;
+            s.func = c;
+            v.push_back(s);
+        }
+    Scene s;
+    s.format = DepthFormat::None;
+    s.depthTest = false;
+    v.push_back(s);
+    s = {};
+    s.depthWrite = false;
+    v.push_back(s);
+    s = {};
+    s.offset = true;
+    v.push_back(s);
+    s = {};
+    s.blend = true;
+    v.push_back(s);
+    s = {};
+    s.colorMask = true;
+    v.push_back(s);
+    s = {};
+    s.scissor = true;
+    v.push_back(s);
+    s = {};
+    s.discard = true;
+    v.push_back(s);
+    for (Interpolation i : {Interpolation::Flat, Interpolation::NoPerspective}) {
+        s = {};
+        s.interpolation = i;
+        v.push_back(s);
+    }
+    return v;
+}
+
+class SimdBuilds : public ::testing::Test {
+protected:
+    void TearDown() override { setSimdTarget(saved_); }
+    SimdTarget saved_ = simdTarget();
+};
+
+TEST_F(SimdBuilds, EveryBuildGivesTheScalarPixels) {
+    std::vector<SimdTarget> targets;
+    for (SimdTarget t : {SimdTarget::Vector, SimdTarget::Avx2})
+        if (simdTargetSupported(t)) targets.push_back(t);
+    ASSERT_FALSE(targets.empty()) << "the vector build is always there";
+    if (!simdTargetSupported(SimdTarget::Avx2))
+        std::printf("note: this CPU or build has no AVX2; comparing scalar and vector only\n");
+    const std::vector<Scene> all = scenes();
+    for (size_t i = 0; i < all.size(); ++i) {
+        ASSERT_TRUE(setSimdTarget(SimdTarget::Scalar));
+        const Rendered ref = render(all[i]);
+        EXPECT_GT(ref.fragments, 1000u) << "scene " << i;
+        for (SimdTarget t : targets) {
+            ASSERT_TRUE(setSimdTarget(t));
+            const Rendered r = render(all[i]);
+            EXPECT_EQ(r.fragments, ref.fragments) << "scene " << i << ", " << simdTargetName(t);
+            EXPECT_TRUE(r.color == ref.color) << "scene " << i << ", " << simdTargetName(t);
+            EXPECT_TRUE(r.depth == ref.depth) << "scene " << i << ", " << simdTargetName(t);
+        }
+    }
+}
+
+TEST_F(SimdBuilds, SelectionFollowsSupport) {
+    EXPECT_TRUE(simdTargetSupported(SimdTarget::Scalar));
+    EXPECT_TRUE(setSimdTarget(SimdTarget::Scalar));
+    EXPECT_EQ(simdTarget(), SimdTarget::Scalar);
+    EXPECT_STREQ(simdTargetName(SimdTarget::Avx2), "avx2");
+    if (!simdTargetSupported(SimdTarget::Avx2)) {
+        EXPECT_FALSE(setSimdTarget(SimdTarget::Avx2));
+        EXPECT_EQ(simdTarget(), SimdTarget::Scalar) << "an unsupported build leaves the choice";
+    }
+}
+
+}  // namespace
+}  // namespace sgl
