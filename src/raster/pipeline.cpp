@@ -117,7 +117,8 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
         for (uint32_t i = 0; i < valid; ++i) elements_[i] = i;
     } else {
         elements_.resize(call.count);
-        std::vector<uint32_t> used;
+        std::vector<uint32_t>& used = used_;
+        used.clear();
         used.reserve(call.count);
         for (uint32_t i = 0; i < call.count; ++i) {
             const uint32_t index = readIndex(call.indexType, call.indices, size_t(call.first) + i);
@@ -144,11 +145,21 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
     b.deferAll = state.painterSort;
     b.lineWidth = state.lineWidth;
 
-    // Clip outcodes once per shaded vertex, not once per primitive that uses it.
-    const size_t slots = shaded_.valid.size();
+    // Clip outcodes and window coordinates once per shaded vertex, not once per primitive
+    // that uses it (a mesh vertex is shared by about six triangles); the window coordinates
+    // of a vertex inside the clip volume are what emitTriangle would compute for it.
+    const uint32_t slots = uint32_t(shaded_.valid.size());
     outcodes_.resize(slots);
-    for (size_t i = 0; i < slots; ++i)
-        outcodes_[i] = shaded_.valid[i] ? b.planes.outcode(shaded_.at(uint32_t(i))) : 0;
+    windows_.resize(slots);
+    constexpr uint32_t SlotChunk = 4096;
+    pool.parallelFor((slots + SlotChunk - 1) / SlotChunk, [&](uint32_t c) {
+        const uint32_t end = std::min(slots, (c + 1) * SlotChunk);
+        for (uint32_t i = c * SlotChunk; i < end; ++i) {
+            const float* v = shaded_.at(i);
+            outcodes_[i] = shaded_.valid[i] ? b.planes.outcode(v) : 0;
+            if (shaded_.valid[i] && outcodes_[i] == 0) windows_[i] = b.window.apply(v);
+        }
+    });
 
     const int nv = verticesPerPrimitive(topology);
     // GL edge flags apply to independent triangles, quads and polygons (GL 1.5 §2.6.2).
@@ -207,7 +218,9 @@ void Renderer::setupPrimitive(const AssembledPrimitive& p, int nv, bool vertexEd
             for (int i = 0; i < 3; ++i)
                 if (!shaded_.edge[p.v[i]]) edges &= uint8_t(~(1u << i));
         const uint32_t codes[3] = {outcodes_[p.v[0]], outcodes_[p.v[1]], outcodes_[p.v[2]]};
-        emitTriangle(tri, codes, pv, edges, b, k);
+        const WindowVertex* const win[3] = {&windows_[p.v[0]], &windows_[p.v[1]],
+                                            &windows_[p.v[2]]};
+        emitTriangle(tri, codes, win, pv, edges, b, k);
     } else if (nv == 2) {
         emitLine(v[0], v[1], pv, b.lineWidth, 0.0, true, b, k);
     } else {
@@ -216,7 +229,8 @@ void Renderer::setupPrimitive(const AssembledPrimitive& p, int nv, bool vertexEd
 }
 
 void Renderer::emitTriangle(const float* const (&v)[3], const uint32_t (&codes)[3],
-                            const float* provoking, uint8_t edges, Batch& b, Chunk& k) {
+                            const WindowVertex* const (&win)[3], const float* provoking,
+                            uint8_t edges, Batch& b, Chunk& k) {
     DrawStats& stats = k.stats;
     const PipelineState& st = *b.state;
     // Clip: trivially reject when all three are outside one plane, accept when none is out.
@@ -226,20 +240,21 @@ void Renderer::emitTriangle(const float* const (&v)[3], const uint32_t (&codes)[
         return;
     }
     ClippedPolygon poly;
+    WindowVertex w[MaxClippedVertices];
     if ((c0 | c1 | c2) == 0) {
         poly.count = 3;
-        poly.v[0] = v[0];
-        poly.v[1] = v[1];
-        poly.v[2] = v[2];
+        for (int i = 0; i < 3; ++i) {
+            poly.v[i] = v[i];
+            w[i] = *win[i];
+        }
     } else {
         clipTriangle(b.planes, v[0], v[1], v[2], c0 | c1 | c2, b.varyings, k.arena, poly);
         if (poly.count < 3) {
             ++stats.clippedAway;
             return;
         }
+        for (int i = 0; i < poly.count; ++i) w[i] = b.window.apply(poly.v[i]);
     }
-    WindowVertex w[MaxClippedVertices];
-    for (int i = 0; i < poly.count; ++i) w[i] = b.window.apply(poly.v[i]);
 
     // Facing from the polygon's signed area in window coordinates (y up: CCW is positive),
     // GL 4.6 §14.6.1 (14.8).

@@ -71,7 +71,8 @@ private:
     void setupPrimitive(const AssembledPrimitive& p, int nv, bool vertexEdgeFlags, Batch& b,
                         Chunk& k);
     void emitTriangle(const float* const (&v)[3], const uint32_t (&codes)[3],
-                      const float* provoking, uint8_t edges, Batch& b, Chunk& k);
+                      const WindowVertex* const (&win)[3], const float* provoking, uint8_t edges,
+                      Batch& b, Chunk& k);
     void emitLine(const float* a, const float* b, const float* provoking, float width,
                   double depthOffset, bool frontFacing, Batch& batch, Chunk& k);
     void emitPoint(const float* v, double depthOffset, bool frontFacing, Batch& batch, Chunk& k);
@@ -83,7 +84,9 @@ private:
     ThreadPool* pool_ = nullptr;
     ShadedVertices shaded_;
     std::vector<uint32_t> outcodes_;  ///< per shaded slot, ClipPlanes::outcode
+    std::vector<WindowVertex> windows_;  ///< per shaded slot with outcode 0: window coordinates
     std::vector<uint32_t> elements_;
+    std::vector<uint32_t> used_;  ///< the in-range indices of an indexed draw
     std::vector<AssembledPrimitive> primitives_;
     std::vector<std::unique_ptr<Chunk>> chunks_;
 };

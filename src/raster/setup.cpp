@@ -35,8 +35,13 @@ WindowVertex WindowTransform::apply(const float* clip) const {
 namespace {
 
 // Window coordinate to sub-pixel units, rounding to nearest with ties to even (as llvmpipe
-// does; the default floating-point rounding mode is assumed).
-int64_t snap(double v) { return int64_t(std::nearbyint(v * double(SubPixelScale))); }
+// does; the default floating-point rounding mode is assumed). This is std::nearbyint for
+// |v * S| < 2^51 (snappable() guarantees < 2^25): adding 1.5 * 2^52 leaves no fraction bits,
+// so the addition rounds, and subtracting it back is exact. Inline, unlike the libm call.
+int64_t snap(double v) {
+    constexpr double Big = 6755399441055744.0;  // 1.5 * 2^52
+    return int64_t((v * double(SubPixelScale) + Big) - Big);
+}
 
 // Clipping keeps window x, y inside the guard band, so snapped values fit in 24 bits. Only
 // the round-off of clipping extreme input (a vertex at 1e38, w ~ 0 where it is cut) can

@@ -114,10 +114,11 @@ uint32_t shadeIndexedVertices(const Program& program, const VertexAttribs& in,
     const uint64_t range = uint64_t(hi) - lo + 1;
     const bool dense = range <= 4 * uint64_t(indices.size()) + 1024;
     constexpr uint32_t Unset = std::numeric_limits<uint32_t>::max();
-    std::vector<uint32_t> table;
+    std::vector<uint32_t>& table = out.slotTable;
     std::unordered_map<uint32_t, uint32_t> map;
     if (dense) table.assign(size_t(range), Unset);
-    std::vector<uint32_t> vertexOfSlot;
+    std::vector<uint32_t>& vertexOfSlot = out.vertexOfSlot;
+    vertexOfSlot.clear();
     for (uint32_t& index : indices) {
         uint32_t* slot;
         if (dense) {

@@ -22,6 +22,9 @@ struct ShadedVertices {
     std::vector<uint8_t> valid;  ///< per slot: 1 when the vertex wrote a finite gl_Position
     /// Per slot edge flag (VertexAttribs::edgeFlag); empty when every flag is set.
     std::vector<uint8_t> edge;
+    /// Working memory of shadeIndexedVertices, kept between draws so that a large draw does
+    /// not allocate (and page-fault) its tables again every frame.
+    std::vector<uint32_t> slotTable, vertexOfSlot;
 
     const float* at(uint32_t slot) const { return data.data() + size_t(slot) * size_t(stride); }
     float* at(uint32_t slot) { return data.data() + size_t(slot) * size_t(stride); }

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "util/simd.h"
+
 namespace sgl {
 
 Transforms Transforms::from(const mat4& clipFromEye, const mat4& eyeFromObject) {
@@ -92,21 +94,57 @@ void BlinnPhongProgram::vertex(const VertexAttribs& in, uint32_t index, VertexOu
     store(out, 0, vec3(xf.eyeFromObject * p));
     store(out, 3, xf.eyeNormalFromObject * vec3(in.attrib[attrib::Normal].fetch(index)));
 }
+namespace {
+
+// The quad's four lanes at once (util/simd.h), with the operations of the scalar vec3 code in
+// the same order (dot products start from 0 as dot() does), so the colours are the ones a
+// lane-by-lane loop gives.
+using F4 = simd_native::F4;
+struct V3 {
+    F4 x, y, z;
+};
+V3 loadVarying3(const FragmentQuad& q, int slot) {
+    return {F4::load(q.varyings[slot]), F4::load(q.varyings[slot + 1]),
+            F4::load(q.varyings[slot + 2])};
+}
+F4 dot3(const V3& a, const V3& b) {
+    return F4::splat(0.0f) + a.x * b.x + a.y * b.y + a.z * b.z;
+}
+V3 safeNormalize4(const V3& v) {
+    const F4 l = simd_native::sqrt(dot3(v, v));
+    const auto ok = l > F4::splat(0.0f);
+    return {simd_native::select<float>(ok, v.x / l, F4::splat(0.0f)),
+            simd_native::select<float>(ok, v.y / l, F4::splat(0.0f)),
+            simd_native::select<float>(ok, v.z / l, F4::splat(1.0f))};
+}
+
+}  // namespace
+
 void BlinnPhongProgram::fragment(FragmentQuad& quad) const {
-    for (int i = 0; i < 4; ++i) {
-        const vec3 pEye = quad.varying3(0, i);
-        const vec3 n = safeNormalize(quad.varying3(3, i));
-        vec3 l;
-        const float diffuse = lambert(light, pEye, n, &l);
-        const vec3 v = safeNormalize(-pEye);  // the eye is at the origin of eye space
-        const vec3 h = safeNormalize(l + v);
-        const vec3 d = light.positionEye - pEye;
-        const float r2 = std::max(dot(d, d), 1e-12f);
-        const float spec = dot(n, l) > 0.0f
-                               ? light.intensity * std::pow(std::max(0.0f, dot(n, h)), shininess) / r2
-                               : 0.0f;
-        quad.gl_FragColor[i] = vec4(ka + kd * diffuse + ks * spec, 1.0f);
-    }
+    using simd_native::max;
+    const F4 zero = F4::splat(0.0f);
+    const V3 pEye = loadVarying3(quad, 0);
+    const V3 n = safeNormalize4(loadVarying3(quad, 3));
+    // lambert(): I * max(0, N.L) / r^2 with r^2 clamped away from 0.
+    const V3 d{F4::splat(light.positionEye.x) - pEye.x, F4::splat(light.positionEye.y) - pEye.y,
+               F4::splat(light.positionEye.z) - pEye.z};
+    const F4 r2 = max(dot3(d, d), F4::splat(1e-12f));
+    const F4 r = simd_native::sqrt(r2);
+    const V3 l{d.x / r, d.y / r, d.z / r};
+    const F4 nl = dot3(n, l);
+    const F4 intensity = F4::splat(light.intensity);
+    const F4 diffuse = intensity * max(zero, nl) / r2;
+    const V3 v = safeNormalize4({zero - pEye.x, zero - pEye.y, zero - pEye.z});  // eye at origin
+    const V3 h = safeNormalize4({l.x + v.x, l.y + v.y, l.z + v.z});
+    const F4 nh = max(zero, dot3(n, h));
+    float spec[4];
+    for (int i = 0; i < 4; ++i)
+        spec[i] = nl[i] > 0.0f ? light.intensity * std::pow(nh[i], shininess) / r2[i] : 0.0f;
+    const F4 sp = F4::load(spec);
+    const F4 cr = F4::splat(ka.x) + F4::splat(kd.x) * diffuse + F4::splat(ks.x) * sp;
+    const F4 cg = F4::splat(ka.y) + F4::splat(kd.y) * diffuse + F4::splat(ks.y) * sp;
+    const F4 cb = F4::splat(ka.z) + F4::splat(kd.z) * diffuse + F4::splat(ks.z) * sp;
+    for (int i = 0; i < 4; ++i) quad.gl_FragColor[i] = vec4(cr[i], cg[i], cb[i], 1.0f);
 }
 
 void DepthViewProgram::vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const {
