@@ -384,6 +384,26 @@ void Renderer::binChunk(Chunk& k, bool painterSort) {
     }
 }
 
+namespace {
+
+void prefetchTile(Framebuffer& fb, const PixelRect& r) {
+    const bool depth = fb.depthFormat() != DepthFormat::None;
+    for (int y = r.y0; y <= r.y1; ++y) {
+        const uint8_t* c0 = fb.color(r.x0, y);
+        const uint8_t* c1 = fb.color(r.x1, y) + 3;
+        for (const uint8_t* p = c0; p <= c1; p += 64) __builtin_prefetch(p, 1);
+        __builtin_prefetch(c1, 1);
+        if (depth) {
+            const uint32_t* d0 = fb.depthKeys() + size_t(y) * size_t(fb.width()) + size_t(r.x0);
+            const uint32_t* d1 = d0 + (r.x1 - r.x0);
+            for (const uint32_t* p = d0; p <= d1; p += 16) __builtin_prefetch(p, 1);
+            __builtin_prefetch(d1, 1);
+        }
+    }
+}
+
+}  // namespace
+
 void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats) {
     // Rasterize tile by tile: each tile replays the chunks in order and each chunk's commands
     // in submission order. Tiles never share pixels and the fragment stage only reads shared
@@ -397,11 +417,32 @@ void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats) {
     pool.parallelFor(tiles, [&](uint32_t t) {
         const int tx = int(t % uint32_t(tilesX)), ty = int(t / uint32_t(tilesX));
         const PixelRect rect = layout.tileRect(tx, ty);
+        bool any = false;
+        for (uint32_t ci = 0; ci < n && !any; ++ci) any = !chunks_[ci]->binner.tile(tx, ty).empty();
+        if (!any) return;
+        // The tile's colour and depth lines are requested at once, so their cache misses
+        // overlap instead of stalling the first primitive that touches each (a 64-pixel row of
+        // a 1920-pixel buffer is four lines of colour and four of depth, 7.5 KiB apart).
+        prefetchTile(*b.frag.framebuffer, rect);
         uint64_t written = 0;
         for (uint32_t ci = 0; ci < n; ++ci) {
             const Chunk& k = *chunks_[ci];
-            for (uint32_t c : k.binner.tile(tx, ty)) {
+            const std::vector<uint32_t>& cmds = k.binner.tile(tx, ty);
+            for (size_t ic = 0; ic < cmds.size(); ++ic) {
+                const uint32_t c = cmds[ic];
                 const uint32_t i = commandIndex(c);
+                // The vertex records of the triangle after next: read at the start of its
+                // rasterization, scattered in memory.
+                if (ic + 2 < cmds.size() && commandKind(cmds[ic + 2]) == CommandKind::Triangle) {
+                    const TriangleSetup& t2 = k.triangles[commandIndex(cmds[ic + 2])];
+                    for (const float* v : t2.vertex) __builtin_prefetch(v + ShadedVertices::VaryingOffset);
+                }
+                // The setup record of the one after that (about 200 bytes).
+                if (ic + 3 < cmds.size() && commandKind(cmds[ic + 3]) == CommandKind::Triangle) {
+                    const char* t3 =
+                        reinterpret_cast<const char*>(&k.triangles[commandIndex(cmds[ic + 3])]);
+                    for (size_t o = 0; o < sizeof(TriangleSetup); o += 64) __builtin_prefetch(t3 + o);
+                }
                 switch (commandKind(c)) {
                     case CommandKind::Triangle:
                         written += uint64_t(rasterizeTriangle(b.frag, k.triangles[i], rect));

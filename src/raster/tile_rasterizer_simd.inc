@@ -56,11 +56,25 @@ SGL_SIMD_INLINE U4 depthKeys(DepthFormat fmt, D4 z) {
     return U4::splat(0);
 }
 
-// floatToUnorm8 (framebuffer.h) of one RGBA colour, packed as the bytes r, g, b, a.
-SGL_SIMD_INLINE uint32_t packUnorm8(const vec4& c) {
-    const F4 v = roundNonNegative(clamp01(F4::of(c.x, c.y, c.z, c.w)) * F4::splat(255.0f));
-    const I4 u = convert<int32_t>(v);
-    return uint32_t(u[0]) | uint32_t(u[1]) << 8 | uint32_t(u[2]) << 16 | uint32_t(u[3]) << 24;
+// floatToUnorm8 (framebuffer.h) of the four lanes' RGBA colours: lane i's r, g, b, a at bytes
+// 4i .. 4i + 3 of `out`. After clamping and rounding every value is an integer in [0, 255], so
+// the saturating packs are exact.
+SGL_SIMD_INLINE void packUnorm8(const vec4 (&c)[4], uint8_t (&out)[16]) {
+    static_assert(sizeof(vec4) == 4 * sizeof(float));
+    I4 u[4];
+    for (int i = 0; i < 4; ++i) {
+        F4 v;
+        std::memcpy(&v.v, &c[i], sizeof v.v);
+        u[i] = convert<int32_t>(roundNonNegative(clamp01(v) * F4::splat(255.0f)));
+    }
+#if !SGL_SIMD_SCALAR && defined(__SSE2__)
+    const __m128i lo = _mm_packs_epi32((__m128i)u[0].v, (__m128i)u[1].v);
+    const __m128i hi = _mm_packs_epi32((__m128i)u[2].v, (__m128i)u[3].v);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out), _mm_packus_epi16(lo, hi));
+#else
+    for (int i = 0; i < 4; ++i)
+        for (int k = 0; k < 4; ++k) out[4 * i + k] = uint8_t(u[i][k]);
+#endif
 }
 
 // How each varying of a triangle is interpolated: v0 + w1 (v1 - v0) + w2 (v2 - v0) with
@@ -224,15 +238,29 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
             ctx.program->fragment(quad);
             mask &= quad.mask;  // a shader may only remove coverage
             if (!mask) continue;
+            // Depth and colour writes; a whole, fully covered quad as two 8-byte rows.
+            const bool all = whole && mask == 0xf;
             if (ctx.depthWrite) {
+                uint32_t k[4];
+                keys.store(k);
+                if (all) {
+                    std::memcpy(depthBuf + row0 + size_t(qx), k, 8);
+                    std::memcpy(depthBuf + row1 + size_t(qx), k + 2, 8);
+                } else {
+                    for (int i = 0; i < 4; ++i)
+                        if (mask & (1u << i))
+                            depthBuf[(i >> 1 ? row1 : row0) + size_t(qx + (i & 1))] = k[i];
+                }
+            }
+            uint8_t px[16];
+            packUnorm8(quad.gl_FragColor, px);
+            if (all) {
+                std::memcpy(fb.color(qx, qy), px, 8);
+                std::memcpy(fb.color(qx, qy + 1), px + 8, 8);
+            } else {
                 for (int i = 0; i < 4; ++i)
                     if (mask & (1u << i))
-                        depthBuf[(i >> 1 ? row1 : row0) + size_t(qx + (i & 1))] = keys[i];
-            }
-            for (int i = 0; i < 4; ++i) {
-                if (!(mask & (1u << i))) continue;
-                const uint32_t px = packUnorm8(quad.gl_FragColor[i]);
-                std::memcpy(fb.color(qx + (i & 1), qy + (i >> 1)), &px, 4);
+                        std::memcpy(fb.color(qx + (i & 1), qy + (i >> 1)), px + 4 * i, 4);
             }
             written += popcount4(mask);
         }
