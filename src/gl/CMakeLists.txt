@@ -7,6 +7,7 @@ file(GLOB GL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(softgl_gl STATIC ${GL_SOURCES})
 target_link_libraries(softgl_gl PUBLIC softgl_raster softgl_shader softgl_math softgl_util
   PRIVATE softgl_warnings softgl_opt)
+set_target_properties(softgl_gl PROPERTIES SOFTGL_HOT ON)
 
 # libsoftgl.so: what a GL program links instead of -lGL -lGLU / -lOSMesa. The CMake target is
 # softgl_gl_shared because the target `softgl` is the command-line executable (src/app); the
@@ -17,7 +18,7 @@ add_library(softgl_gl_shared SHARED ${GL_SOURCES})
 # in, stays hidden so that a program's own symbols never collide with softgl's internals.
 set_target_properties(softgl_gl_shared PROPERTIES OUTPUT_NAME softgl
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}
-  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON SOFTGL_HOT ON)
 target_link_options(softgl_gl_shared PRIVATE -Wl,--exclude-libs,ALL)
 target_link_libraries(softgl_gl_shared PRIVATE softgl_raster softgl_shader softgl_math
   softgl_util softgl_warnings softgl_opt)

@@ -22,3 +22,4 @@ add_library(softgl_raster STATIC
   binner.cpp clipper.cpp fragment_ops.cpp framebuffer.cpp pipeline.cpp primitive_assembly.cpp
   setup.cpp tile_rasterizer.cpp vertex_processor.cpp ${SOFTGL_KERNEL_SOURCES})
 target_link_libraries(softgl_raster PUBLIC softgl_shader softgl_math softgl_util)
+set_target_properties(softgl_raster PROPERTIES SOFTGL_HOT ON)
