@@ -39,6 +39,7 @@ class FixedFunctionProgram final : public Program {
     void vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const override;
     void fragment(FragmentQuad& quad) const override;
     bool mayDiscard() const override { return s_.alphaTest; }
+    bool readsFragCoord() const override { return false; }  // fog uses a varying
 
   private:
     FixedFunctionState s_;

@@ -14,6 +14,7 @@ FragmentContext FragmentContext::make(const PipelineState& s, const Program& p, 
     c.depthTest = s.depthTest && fb.depthFormat() != DepthFormat::None;
     c.depthWrite = c.depthTest && s.depthWrite;
     c.writesDepth = p.writesDepth();
+    c.readsFragCoord = p.readsFragCoord();
     c.blend = s.blend.enabled;
     c.colorWriteAll = s.colorWrite[0] && s.colorWrite[1] && s.colorWrite[2] && s.colorWrite[3];
     c.colorWriteAny = s.colorWrite[0] || s.colorWrite[1] || s.colorWrite[2] || s.colorWrite[3];

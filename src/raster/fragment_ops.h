@@ -21,6 +21,7 @@ struct FragmentContext {
     bool depthTest = false;   ///< state.depthTest and the framebuffer has depth
     bool depthWrite = false;  ///< depthTest and state.depthWrite
     bool writesDepth = false; ///< program->writesDepth()
+    bool readsFragCoord = true;  ///< program->readsFragCoord()
     bool blend = false;
     bool colorWriteAll = true;
     bool colorWriteAny = true;

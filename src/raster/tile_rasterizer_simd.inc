@@ -217,9 +217,14 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
                 s2 = convert<float>(l2);
             }
             plan.apply(p1, p2, s1, s2, quad);
-            const F4 fragX = F4::splat(float(qx)) + laneX;
-            const F4 fz = convert<float>(depth), fw = convert<float>(q);
-            for (int i = 0; i < 4; ++i) quad.gl_FragCoord[i] = vec4(fragX[i], fragY[i], fz[i], fw[i]);
+            // gl_FragCoord (and gl_FragDepth's preset) for programs that read it, and always
+            // for processQuad, which takes the depth test's z from it.
+            if (ctx.readsFragCoord || !fast) {
+                const F4 fragX = F4::splat(float(qx)) + laneX;
+                const F4 fz = convert<float>(depth), fw = convert<float>(q);
+                for (int i = 0; i < 4; ++i)
+                    quad.gl_FragCoord[i] = vec4(fragX[i], fragY[i], fz[i], fw[i]);
+            }
             quad.x = qx;
             quad.y = qy;
             quad.mask = mask;
@@ -234,7 +239,8 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
                 written += processQuad(ctx, quad, d, pretest ? k : nullptr);
                 continue;
             }
-            for (int i = 0; i < 4; ++i) quad.gl_FragDepth[i] = quad.gl_FragCoord[i].z;
+            // gl_FragDepth is not preset: the fast path runs only for programs that do not
+            // write depth, and an output is never read.
             ctx.program->fragment(quad);
             mask &= quad.mask;  // a shader may only remove coverage
             if (!mask) continue;

@@ -45,6 +45,7 @@ public:
     VaryingLayout layout() const override { return {}; }
     void vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const override;
     void fragment(FragmentQuad& quad) const override;
+    bool readsFragCoord() const override { return false; }
 };
 
 /// Colour from attribute 2, interpolated (smooth, or flat when `flat`).
@@ -56,6 +57,7 @@ public:
     VaryingLayout layout() const override;
     void vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const override;
     void fragment(FragmentQuad& quad) const override;
+    bool readsFragCoord() const override { return false; }
 };
 
 /// Gouraud shading: per vertex, c = ka + kd * I * max(0, N.L) / r^2, interpolated.
@@ -69,6 +71,7 @@ public:
     VaryingLayout layout() const override;
     void vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const override;
     void fragment(FragmentQuad& quad) const override;
+    bool readsFragCoord() const override { return false; }
 };
 
 /// Per-pixel Blinn-Phong: c = ka + I / r^2 * (kd max(0, N.L) + ks max(0, N.H)^shininess),
@@ -85,6 +88,7 @@ public:
     VaryingLayout layout() const override;
     void vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const override;
     void fragment(FragmentQuad& quad) const override;
+    bool readsFragCoord() const override { return false; }
 };
 
 /// Grey = window depth gl_FragCoord.z, or, when linearize is set, the eye distance (1 / w_clip
@@ -109,6 +113,7 @@ public:
     VaryingLayout layout() const override;
     void vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const override;
     void fragment(FragmentQuad& quad) const override;
+    bool readsFragCoord() const override { return false; }
 };
 
 }  // namespace sgl

@@ -66,18 +66,10 @@ float component(AttribType t, bool normalized, const unsigned char* p) {
 
 int AttribArray::byteStride() const { return stride != 0 ? stride : size * typeSize(type); }
 
-vec4 AttribArray::fetch(uint32_t index) const {
-    if (!data) return constant;
+vec4 AttribArray::fetchConverted(uint32_t index) const {
     const auto* p =
         static_cast<const unsigned char*>(data) + size_t(index) * size_t(byteStride());
     vec4 r(0.0f, 0.0f, 0.0f, 1.0f);
-    if (type == AttribType::Float) {  // the common case: copy the floats (same values)
-        float f[4];
-        const int n = size < 4 ? (size > 0 ? size : 0) : 4;
-        std::memcpy(f, p, size_t(n) * sizeof(float));
-        for (int i = 0; i < n; ++i) r[i] = f[i];
-        return r;
-    }
     const int step = typeSize(type);
     for (int i = 0; i < size && i < 4; ++i) r[i] = component(type, normalized, p + i * step);
     return r;

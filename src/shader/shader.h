@@ -7,6 +7,7 @@
 
 #include <array>
 #include <cstdint>
+#include <cstring>
 
 #include "math/mat.h"
 #include "math/vec.h"
@@ -35,8 +36,23 @@ struct AttribArray {
     vec4 constant{0, 0, 0, 1};
 
     /// The attribute of vertex `index` as a vec4, missing components from (0, 0, 0, 1).
-    vec4 fetch(uint32_t index) const;
+    /// Inline for the common cases (a constant; float components), which every vertex of
+    /// every draw takes.
+    vec4 fetch(uint32_t index) const {
+        if (!data) return constant;
+        if (type == AttribType::Float && size >= 1 && size <= 4) {
+            const size_t step = stride != 0 ? size_t(stride) : size_t(size) * sizeof(float);
+            const auto* p = static_cast<const unsigned char*>(data) + size_t(index) * step;
+            float f[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+            std::memcpy(f, p, size_t(size) * sizeof(float));
+            return {f[0], f[1], f[2], f[3]};
+        }
+        return fetchConverted(index);
+    }
     int byteStride() const;
+
+private:
+    vec4 fetchConverted(uint32_t index) const;
 };
 
 /// The attribute arrays of a draw. vertexCount bounds every index: primitives that use an
@@ -120,6 +136,9 @@ public:
     virtual bool writesDepth() const { return false; }
     /// True when fragment() may discard (clear mask bits).
     virtual bool mayDiscard() const { return false; }
+    /// False when fragment() never reads gl_FragCoord, so the rasterizer may leave it unset
+    /// (a saving per quad for the built-in programs).
+    virtual bool readsFragCoord() const { return true; }
 };
 
 }  // namespace sgl
