@@ -260,7 +260,7 @@ void Renderer::emitTriangle(const float* const (&v)[3], const uint32_t (&codes)[
     // GL 4.6 §14.6.1 (14.8).
     double area = 0.0;
     for (int i = 0; i < poly.count; ++i) {
-        const int j = (i + 1) % poly.count;
+        const int j = i + 1 < poly.count ? i + 1 : 0;
         area += w[i].x * w[j].y - w[j].x * w[i].y;
     }
     if (area == 0.0) {
