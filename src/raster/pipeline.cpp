@@ -149,15 +149,21 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
     // that uses it (a mesh vertex is shared by about six triangles); the window coordinates
     // of a vertex inside the clip volume are what emitTriangle would compute for it.
     const uint32_t slots = uint32_t(shaded_.valid.size());
-    outcodes_.resize(slots);
-    windows_.resize(slots);
+    post_.resize(slots);
     constexpr uint32_t SlotChunk = 4096;
     pool.parallelFor((slots + SlotChunk - 1) / SlotChunk, [&](uint32_t c) {
         const uint32_t end = std::min(slots, (c + 1) * SlotChunk);
         for (uint32_t i = c * SlotChunk; i < end; ++i) {
             const float* v = shaded_.at(i);
-            outcodes_[i] = shaded_.valid[i] ? b.planes.outcode(v) : 0;
-            if (shaded_.valid[i] && outcodes_[i] == 0) windows_[i] = b.window.apply(v);
+            PostVertex& p = post_[i];
+            p.code = shaded_.valid[i] ? b.planes.outcode(v) : PostVertex::InvalidVertex;
+            if (p.code == 0) {
+                const WindowVertex w = b.window.apply(v);
+                p.x = w.x;
+                p.y = w.y;
+                p.z = w.z;
+                p.invW = w.invW;
+            }
         }
     });
 
@@ -203,7 +209,8 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
 void Renderer::setupPrimitive(const AssembledPrimitive& p, int nv, bool vertexEdgeFlags,
                               Batch& b, Chunk& k) {
     bool ok = true;
-    for (int i = 0; i < nv; ++i) ok = ok && p.v[i] != InvalidSlot && shaded_.valid[p.v[i]];
+    for (int i = 0; i < nv; ++i)
+        ok = ok && p.v[i] != InvalidSlot && !(post_[p.v[i]].code & PostVertex::InvalidVertex);
     if (!ok) {
         ++k.stats.invalid;
         return;
@@ -217,10 +224,8 @@ void Renderer::setupPrimitive(const AssembledPrimitive& p, int nv, bool vertexEd
         if (vertexEdgeFlags)
             for (int i = 0; i < 3; ++i)
                 if (!shaded_.edge[p.v[i]]) edges &= uint8_t(~(1u << i));
-        const uint32_t codes[3] = {outcodes_[p.v[0]], outcodes_[p.v[1]], outcodes_[p.v[2]]};
-        const WindowVertex* const win[3] = {&windows_[p.v[0]], &windows_[p.v[1]],
-                                            &windows_[p.v[2]]};
-        emitTriangle(tri, codes, win, pv, edges, b, k);
+        const PostVertex* const post[3] = {&post_[p.v[0]], &post_[p.v[1]], &post_[p.v[2]]};
+        emitTriangle(tri, post, pv, edges, b, k);
     } else if (nv == 2) {
         emitLine(v[0], v[1], pv, b.lineWidth, 0.0, true, b, k);
     } else {
@@ -228,13 +233,12 @@ void Renderer::setupPrimitive(const AssembledPrimitive& p, int nv, bool vertexEd
     }
 }
 
-void Renderer::emitTriangle(const float* const (&v)[3], const uint32_t (&codes)[3],
-                            const WindowVertex* const (&win)[3], const float* provoking,
-                            uint8_t edges, Batch& b, Chunk& k) {
+void Renderer::emitTriangle(const float* const (&v)[3], const PostVertex* const (&post)[3],
+                            const float* provoking, uint8_t edges, Batch& b, Chunk& k) {
     DrawStats& stats = k.stats;
     const PipelineState& st = *b.state;
     // Clip: trivially reject when all three are outside one plane, accept when none is out.
-    const uint32_t c0 = codes[0], c1 = codes[1], c2 = codes[2];
+    const uint32_t c0 = post[0]->code, c1 = post[1]->code, c2 = post[2]->code;
     if (c0 & c1 & c2) {
         ++stats.clippedAway;
         return;
@@ -245,7 +249,7 @@ void Renderer::emitTriangle(const float* const (&v)[3], const uint32_t (&codes)[
         poly.count = 3;
         for (int i = 0; i < 3; ++i) {
             poly.v[i] = v[i];
-            w[i] = *win[i];
+            w[i] = {post[i]->x, post[i]->y, post[i]->z, post[i]->invW};
         }
     } else {
         clipTriangle(b.planes, v[0], v[1], v[2], c0 | c1 | c2, b.varyings, k.arena, poly);

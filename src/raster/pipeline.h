@@ -68,11 +68,19 @@ private:
         Binner binner;
         DrawStats stats;
     };
+    /// What the front end reads of a shaded vertex, in one 32-byte record (one cache line
+    /// at most) rather than three arrays: the clip outcode, or InvalidVertex when the vertex
+    /// has no finite gl_Position; and for outcode 0 its window coordinates.
+    struct alignas(32) PostVertex {
+        static constexpr uint32_t InvalidVertex = 1u << 31;
+        double x, y, z;
+        float invW;
+        uint32_t code;
+    };
     void setupPrimitive(const AssembledPrimitive& p, int nv, bool vertexEdgeFlags, Batch& b,
                         Chunk& k);
-    void emitTriangle(const float* const (&v)[3], const uint32_t (&codes)[3],
-                      const WindowVertex* const (&win)[3], const float* provoking, uint8_t edges,
-                      Batch& b, Chunk& k);
+    void emitTriangle(const float* const (&v)[3], const PostVertex* const (&post)[3],
+                      const float* provoking, uint8_t edges, Batch& b, Chunk& k);
     void emitLine(const float* a, const float* b, const float* provoking, float width,
                   double depthOffset, bool frontFacing, Batch& batch, Chunk& k);
     void emitPoint(const float* v, double depthOffset, bool frontFacing, Batch& batch, Chunk& k);
@@ -83,8 +91,7 @@ private:
 
     ThreadPool* pool_ = nullptr;
     ShadedVertices shaded_;
-    std::vector<uint32_t> outcodes_;  ///< per shaded slot, ClipPlanes::outcode
-    std::vector<WindowVertex> windows_;  ///< per shaded slot with outcode 0: window coordinates
+    std::vector<PostVertex> post_;  ///< per shaded slot
     std::vector<uint32_t> elements_;
     std::vector<uint32_t> used_;  ///< the in-range indices of an indexed draw
     std::vector<AssembledPrimitive> primitives_;
