@@ -40,6 +40,13 @@ class FixedFunctionProgram final : public Program {
     void fragment(FragmentQuad& quad) const override;
     bool mayDiscard() const override { return s_.alphaTest; }
     bool readsFragCoord() const override { return false; }  // fog uses a varying
+    /// The primary colour alone: no texture, colour sum, fog, alpha test or back colour.
+    bool directColor(DirectColor& out) const override {
+        if (texCoord_ >= 0 || secondary_ || fogCoord_ >= 0 || s_.alphaTest || twoSided_)
+            return false;
+        out = {0, 4, vec4(0, 0, 0, 1)};
+        return true;
+    }
 
   private:
     FixedFunctionState s_;

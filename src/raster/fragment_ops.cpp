@@ -15,6 +15,9 @@ FragmentContext FragmentContext::make(const PipelineState& s, const Program& p, 
     c.depthWrite = c.depthTest && s.depthWrite;
     c.writesDepth = p.writesDepth();
     c.readsFragCoord = p.readsFragCoord();
+    c.direct = p.directColor(c.directColor) && c.directColor.count >= 0 &&
+               c.directColor.count <= 4 && c.directColor.first >= 0 &&
+               c.directColor.first + c.directColor.count <= c.layout.count;
     c.blend = s.blend.enabled;
     c.colorWriteAll = s.colorWrite[0] && s.colorWrite[1] && s.colorWrite[2] && s.colorWrite[3];
     c.colorWriteAny = s.colorWrite[0] || s.colorWrite[1] || s.colorWrite[2] || s.colorWrite[3];

@@ -22,6 +22,8 @@ struct FragmentContext {
     bool depthWrite = false;  ///< depthTest and state.depthWrite
     bool writesDepth = false; ///< program->writesDepth()
     bool readsFragCoord = true;  ///< program->readsFragCoord()
+    bool direct = false;         ///< program->directColor(directColor)
+    DirectColor directColor;
     bool blend = false;
     bool colorWriteAll = true;
     bool colorWriteAny = true;

@@ -77,6 +77,14 @@ SGL_SIMD_INLINE void packUnorm8(const vec4 (&c)[4], uint8_t (&out)[16]) {
 #endif
 }
 
+// floatToUnorm8 of four lanes per channel (r, g, b, a), packed per lane as bytes r, g, b, a.
+SGL_SIMD_INLINE U4 packChannels(const F4 (&ch)[4]) {
+    I4 px = I4::splat(0);
+    for (int c = 0; c < 4; ++c)
+        px = px | (convert<int32_t>(roundNonNegative(clamp01(ch[c]) * F4::splat(255.0f))) << (8 * c));
+    return bitcast<uint32_t>(px);
+}
+
 // How each varying of a triangle is interpolated: v0 + w1 (v1 - v0) + w2 (v2 - v0) with
 // perspective (Smooth) or screen-space (NoPerspective) weights, or the provoking vertex's value.
 struct VaryingPlan {
@@ -103,15 +111,16 @@ struct VaryingPlan {
         }
     }
 
+    SGL_SIMD_INLINE F4 value(int v, F4 p1, F4 p2, F4 s1, F4 s2) const {
+        F4 r = F4::splat(base[v]);
+        if (mode[v] == Interpolation::Smooth)
+            r = r + p1 * F4::splat(d1[v]) + p2 * F4::splat(d2[v]);
+        else if (mode[v] == Interpolation::NoPerspective)
+            r = r + s1 * F4::splat(d1[v]) + s2 * F4::splat(d2[v]);
+        return r;
+    }
     SGL_SIMD_INLINE void apply(F4 p1, F4 p2, F4 s1, F4 s2, FragmentQuad& quad) const {
-        for (int v = 0; v < count; ++v) {
-            F4 r = F4::splat(base[v]);
-            if (mode[v] == Interpolation::Smooth)
-                r = r + p1 * F4::splat(d1[v]) + p2 * F4::splat(d2[v]);
-            else if (mode[v] == Interpolation::NoPerspective)
-                r = r + s1 * F4::splat(d1[v]) + s2 * F4::splat(d2[v]);
-            r.store(quad.varyings[v]);
-        }
+        for (int v = 0; v < count; ++v) value(v, p1, p2, s1, s2).store(quad.varyings[v]);
     }
 };
 
@@ -130,6 +139,43 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
     // The fragment operations done here rather than in processQuad: replace colour and depth,
     // no blending, all channels written, depth from the rasterizer.
     const bool fast = !ctx.blend && ctx.colorWriteAll && !ctx.writesDepth;
+    // A program that is a DirectColor (shader.h) is evaluated here, without fragment().
+    const bool direct = fast && ctx.direct;
+    const DirectColor& dc = ctx.directColor;
+    U4 directConstant = U4::splat(0);
+    if (direct) {
+        const F4 ch[4] = {F4::splat(dc.constant.x), F4::splat(dc.constant.y),
+                          F4::splat(dc.constant.z), F4::splat(dc.constant.w)};
+        directConstant = packChannels(ch);
+    }
+
+    // Depth and colour writes of the lanes in `mask`; a whole, fully covered quad (`all`) as
+    // two 8-byte rows. `packed` holds each lane's RGBA8. Returns the lanes written.
+    auto writeQuad = [&](bool all, uint32_t mask, U4 keys, U4 packed, int qx, int qy, size_t row0,
+                         size_t row1) SGL_SIMD_INLINE_LAMBDA {
+        if (ctx.depthWrite) {
+            uint32_t k[4];
+            keys.store(k);
+            if (all) {
+                std::memcpy(depthBuf + row0 + size_t(qx), k, 8);
+                std::memcpy(depthBuf + row1 + size_t(qx), k + 2, 8);
+            } else {
+                for (int i = 0; i < 4; ++i)
+                    if (mask & (1u << i))
+                        depthBuf[(i >> 1 ? row1 : row0) + size_t(qx + (i & 1))] = k[i];
+            }
+        }
+        uint32_t px[4];
+        packed.store(px);
+        if (all) {
+            std::memcpy(fb.color(qx, qy), px, 8);
+            std::memcpy(fb.color(qx, qy + 1), px + 2, 8);
+        } else {
+            for (int i = 0; i < 4; ++i)
+                if (mask & (1u << i)) std::memcpy(fb.color(qx + (i & 1), qy + (i >> 1)), px + i, 4);
+        }
+        return popcount4(mask);
+    };
 
     VaryingPlan plan;
     plan.prepare(ctx.layout, t);
@@ -216,6 +262,20 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
                 s1 = convert<float>(l1);
                 s2 = convert<float>(l2);
             }
+            // The colour of a DirectColor program, computed here; then the same writes as
+            // after fragment() below.
+            if (direct) {
+                U4 packed = directConstant;
+                if (dc.count > 0) {
+                    F4 ch[4];
+                    for (int c = 0; c < 4; ++c)
+                        ch[c] = c < dc.count ? plan.value(dc.first + c, p1, p2, s1, s2)
+                                             : F4::splat(dc.constant[c]);
+                    packed = packChannels(ch);
+                }
+                written += writeQuad(whole && mask == 0xf, mask, keys, packed, qx, qy, row0, row1);
+                continue;
+            }
             plan.apply(p1, p2, s1, s2, quad);
             // gl_FragCoord (and gl_FragDepth's preset) for programs that read it, and always
             // for processQuad, which takes the depth test's z from it.
@@ -244,31 +304,9 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
             ctx.program->fragment(quad);
             mask &= quad.mask;  // a shader may only remove coverage
             if (!mask) continue;
-            // Depth and colour writes; a whole, fully covered quad as two 8-byte rows.
-            const bool all = whole && mask == 0xf;
-            if (ctx.depthWrite) {
-                uint32_t k[4];
-                keys.store(k);
-                if (all) {
-                    std::memcpy(depthBuf + row0 + size_t(qx), k, 8);
-                    std::memcpy(depthBuf + row1 + size_t(qx), k + 2, 8);
-                } else {
-                    for (int i = 0; i < 4; ++i)
-                        if (mask & (1u << i))
-                            depthBuf[(i >> 1 ? row1 : row0) + size_t(qx + (i & 1))] = k[i];
-                }
-            }
             uint8_t px[16];
             packUnorm8(quad.gl_FragColor, px);
-            if (all) {
-                std::memcpy(fb.color(qx, qy), px, 8);
-                std::memcpy(fb.color(qx, qy + 1), px + 8, 8);
-            } else {
-                for (int i = 0; i < 4; ++i)
-                    if (mask & (1u << i))
-                        std::memcpy(fb.color(qx + (i & 1), qy + (i >> 1)), px + 4 * i, 4);
-            }
-            written += popcount4(mask);
+            written += writeQuad(whole && mask == 0xf, mask, keys, U4::load(reinterpret_cast<const uint32_t*>(px)), qx, qy, row0, row1);
         }
     }
     return written;

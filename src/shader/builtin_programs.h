@@ -46,6 +46,10 @@ public:
     void vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const override;
     void fragment(FragmentQuad& quad) const override;
     bool readsFragCoord() const override { return false; }
+    bool directColor(DirectColor& out) const override {
+        out = {0, 0, color};
+        return true;
+    }
 };
 
 /// Colour from attribute 2, interpolated (smooth, or flat when `flat`).
@@ -58,6 +62,10 @@ public:
     void vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const override;
     void fragment(FragmentQuad& quad) const override;
     bool readsFragCoord() const override { return false; }
+    bool directColor(DirectColor& out) const override {
+        out = {0, 4, vec4(0, 0, 0, 1)};
+        return true;
+    }
 };
 
 /// Gouraud shading: per vertex, c = ka + kd * I * max(0, N.L) / r^2, interpolated.
@@ -72,6 +80,10 @@ public:
     void vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const override;
     void fragment(FragmentQuad& quad) const override;
     bool readsFragCoord() const override { return false; }
+    bool directColor(DirectColor& out) const override {
+        out = {0, 3, vec4(0, 0, 0, 1)};
+        return true;
+    }
 };
 
 /// Per-pixel Blinn-Phong: c = ka + I / r^2 * (kd max(0, N.L) + ks max(0, N.H)^shininess),

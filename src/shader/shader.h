@@ -119,6 +119,17 @@ struct VaryingLayout {
     }
 };
 
+/// A fragment stage that only copies interpolated varyings (or constants) to gl_FragColor:
+/// gl_FragColor[c] = varying[first + c] for c < count, constant[c] for the rest. A program that
+/// describes itself so (Program::directColor) lets the rasterizer compute the colour inline,
+/// four lanes at a time, without calling fragment() (issue #5: a tight loop for the built-in
+/// programs). The result must be the one fragment() gives.
+struct DirectColor {
+    int first = 0;  ///< varying slot of the first component taken from varyings
+    int count = 0;  ///< components from varyings, 0..4
+    vec4 constant{0, 0, 0, 1};
+};
+
 /// A shader program. Implementations hold their uniforms as members; raster/ calls vertex()
 /// once per unique vertex of a draw and fragment() once per 2x2 quad that has coverage.
 /// Both are const and may be called from several threads at once.
@@ -139,6 +150,12 @@ public:
     /// False when fragment() never reads gl_FragCoord, so the rasterizer may leave it unset
     /// (a saving per quad for the built-in programs).
     virtual bool readsFragCoord() const { return true; }
+    /// Fills `out` and returns true when fragment() is exactly a DirectColor (no discard, no
+    /// depth, no other input); the rasterizer may then skip fragment().
+    virtual bool directColor(DirectColor& out) const {
+        (void)out;
+        return false;
+    }
 };
 
 }  // namespace sgl

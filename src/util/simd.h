@@ -28,6 +28,7 @@
 #endif
 
 #define SGL_SIMD_INLINE inline __attribute__((always_inline))
+#define SGL_SIMD_INLINE_LAMBDA __attribute__((always_inline))
 
 namespace sgl::SGL_SIMD_NS {
 
@@ -130,6 +131,18 @@ SGL_SIMD_CMPOP(==)
 SGL_SIMD_CMPOP(!=)
 #undef SGL_SIMD_BINOP
 #undef SGL_SIMD_CMPOP
+
+/// Shift of integer lanes by the same count.
+template <class T>
+SGL_SIMD_INLINE Lanes<T> operator<<(Lanes<T> a, int n) {
+#if SGL_SIMD_SCALAR
+    Lanes<T> r;
+    for (int i = 0; i < 4; ++i) r.v[i] = T(a.v[i] << n);
+    return r;
+#else
+    return {a.v << n};
+#endif
+}
 
 template <class T>
 SGL_SIMD_INLINE Lanes<T> operator-(Lanes<T> a) {
