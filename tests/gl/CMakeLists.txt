@@ -4,6 +4,10 @@ softgl_add_test(softgl_gl_test SOURCES gl_api_test.cpp
   LIBS softgl_gl softgl_raster softgl_shader softgl_math softgl_util)
 softgl_add_test(softgl_gl_attrib_test SOURCES gl_attrib_test.cpp
   LIBS softgl_gl softgl_raster softgl_shader softgl_math softgl_util)
+# Fixed function's inline colour (Program::directColor) against its fragment stage.
+softgl_add_test(softgl_gl_direct_test SOURCES fixed_function_direct_test.cpp
+  LIBS softgl_gl softgl_raster softgl_shader softgl_math softgl_util)
+target_include_directories(softgl_gl_direct_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 # --- Error semantics, behaviour and stress through the C API (gl_test_util.h shared).
 softgl_add_test(softgl_gl_errors_test SOURCES gl_errors_test.cpp
   LIBS softgl_gl softgl_raster softgl_shader softgl_math softgl_util)

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: MIT
+// Program::directColor for gl::FixedFunctionProgram (primary colour only: no texture, fog,
+// colour sum, alpha test or two-sided lighting): the rasterizer's inline colour gives the
+// pixels of fixed function's fragment stage, unlit and lit (direct_color_check.h); with any of
+// those features it declines.
+#include "direct_color_check.h"
+#include "gl/fixed_function.h"
+
+namespace sgl {
+namespace {
+
+gl::FixedFunctionState baseState() {
+    gl::FixedFunctionState s;
+    s.eyeFromObject = mat4(1.0f);
+    s.clipFromObject = direct_check::clipFromEye();
+    s.texFromObject = mat4(1.0f);
+    return s;
+}
+
+TEST(FixedFunctionDirectColor, GivesTheFragmentStagesPixels) {
+    const direct_check::Mesh mesh;
+    gl::FixedFunctionState s = baseState();
+    direct_check::expectSamePixels(gl::FixedFunctionProgram(s), mesh, "unlit");
+    s.flat = true;
+    direct_check::expectSamePixels(gl::FixedFunctionProgram(s), mesh, "unlit, flat");
+    s.flat = false;
+    s.lighting.enabled = true;
+    s.lighting.lights[0].enabled = true;
+    s.lighting.lights[0].diffuse = vec4(0.9f, 0.8f, 0.7f, 1.0f);
+    s.lighting.lights[0].specular = vec4(1.0f, 1.0f, 1.0f, 1.0f);
+    s.lighting.lights[0].position = vec4(1.0f, 2.0f, 0.5f, 1.0f);
+    s.lighting.lights[0].attenuation[2] = 0.1f;
+    s.lighting.front.specular = vec4(0.5f, 0.5f, 0.5f, 1.0f);
+    s.lighting.front.shininess = 20.0f;
+    s.lighting.colorMaterial = true;
+    s.lighting.normalize = true;
+    direct_check::expectSamePixels(gl::FixedFunctionProgram(s), mesh, "lit, colour material");
+}
+
+TEST(FixedFunctionDirectColor, DeclinedWhenTheFragmentStageDoesMore) {
+    DirectColor d;
+    gl::FixedFunctionState s = baseState();
+    s.alphaTest = true;
+    s.alphaFunc = CompareFunc::Greater;
+    EXPECT_FALSE(gl::FixedFunctionProgram(s).directColor(d)) << "alpha test";
+    s = baseState();
+    s.fog.enabled = true;
+    EXPECT_FALSE(gl::FixedFunctionProgram(s).directColor(d)) << "fog";
+    s = baseState();
+    s.lighting.enabled = true;
+    s.lighting.twoSide = true;
+    EXPECT_FALSE(gl::FixedFunctionProgram(s).directColor(d)) << "two-sided";
+    s = baseState();
+    s.lighting.enabled = true;
+    s.lighting.separateSpecular = true;
+    EXPECT_FALSE(gl::FixedFunctionProgram(s).directColor(d)) << "colour sum";
+}
+
+}  // namespace
+}  // namespace sgl
