@@ -26,7 +26,11 @@ bool MatrixStack::pop() {
 
 namespace {
 
-thread_local Context* tlsCurrent = nullptr;
+// initial-exec: every gl* call reads this, and in a shared library the default
+// (general-dynamic) model makes each read a call to __tls_get_addr. One pointer fits the
+// static TLS surplus glibc keeps for libraries loaded with dlopen, so libsoftgl.so still loads
+// either way (Mesa's libGL does the same for its current context).
+__attribute__((tls_model("initial-exec"))) thread_local Context* tlsCurrent = nullptr;
 
 std::optional<CompareFunc> toCompareFunc(GLenum f) {
     switch (f) {

@@ -65,10 +65,14 @@ LitColor evaluateLighting(const LightingState& s, const PreparedLights& prepared
         const float diffuse = dotClamped(n, vp);
         vec3 term =
             m.ambient.xyz() * l.ambient.xyz() + diffuse * (m.diffuse.xyz() * l.diffuse.xyz());
-        if (diffuse != 0.0f) {  // f_i
+        // f_i; the specular term is skipped when it is zero (a black specular material or
+        // light, the default): pow is the costliest call here, and adding zero changes nothing
+        // that survives the clamp.
+        const vec3 specularColor = m.specular.xyz() * l.specular.xyz();
+        if (diffuse != 0.0f && !(specularColor == vec3(0.0f))) {
             const vec3 h = normalize(vp + toEye);
             const float spec = std::pow(dotClamped(n, h), m.shininess);
-            const vec3 st = spec * (m.specular.xyz() * l.specular.xyz());
+            const vec3 st = spec * specularColor;
             if (s.separateSpecular)
                 specularSum += k * st;
             else

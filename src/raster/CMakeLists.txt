@@ -6,7 +6,10 @@
 set(SOFTGL_KERNEL_SOURCES tile_rasterizer_scalar.cpp tile_rasterizer_vector.cpp)
 set_source_files_properties(tile_rasterizer_scalar.cpp PROPERTIES
   COMPILE_OPTIONS "-ffp-contract=off;-fno-tree-vectorize;-fno-tree-slp-vectorize")
-set_source_files_properties(tile_rasterizer_vector.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+# -Wno-psabi: GCC notes that 32-byte vector arguments changed ABI in GCC 4.6; every function
+# taking them here is inline and local to this build, so no ABI is involved.
+set_source_files_properties(tile_rasterizer_vector.cpp PROPERTIES
+  COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi")
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
   list(APPEND SOFTGL_KERNEL_SOURCES tile_rasterizer_avx2.cpp)
   set_source_files_properties(tile_rasterizer_avx2.cpp PROPERTIES
