@@ -97,6 +97,12 @@ bool setupTriangle(const WindowVertex (&w)[3], const float* const (&vertex)[3],
         std::swap(order[1], order[2]);
         area2 = -area2;
     }
+    // The pixels whose centres may be covered, first: a small triangle often covers no
+    // centre (most of a million-triangle mesh at 640x480), and then nothing else is needed.
+    const int64_t xLo = std::min({X[0], X[1], X[2]}), xHi = std::max({X[0], X[1], X[2]});
+    const int64_t yLo = std::min({Y[0], Y[1], Y[2]}), yHi = std::max({Y[0], Y[1], Y[2]});
+    t.bounds = intersect(centresIn(xLo, xHi, yLo, yHi), clip);
+    if (t.bounds.empty()) return false;
     int64_t x[3], y[3];
     for (int i = 0; i < 3; ++i) {
         x[i] = X[order[i]];
@@ -114,13 +120,10 @@ bool setupTriangle(const WindowVertex (&w)[3], const float* const (&vertex)[3],
     }
     t.area2 = area2;
     t.invArea2 = 1.0 / double(area2);
-    const int64_t xLo = std::min({x[0], x[1], x[2]}), xHi = std::max({x[0], x[1], x[2]});
-    const int64_t yLo = std::min({y[0], y[1], y[2]}), yHi = std::max({y[0], y[1], y[2]});
-    t.bounds = intersect(centresIn(xLo, xHi, yLo, yHi), clip);
     t.provoking = provoking;
     t.depthOffset = 0.0;
     t.frontFacing = true;
-    return !t.bounds.empty();
+    return true;
 }
 
 double polygonOffset(const TriangleSetup& t, const PolygonOffset& po, DepthFormat format) {
