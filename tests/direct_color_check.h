@@ -53,7 +53,7 @@ struct Mesh {
 
 inline mat4 clipFromEye() { return perspectiveDegrees(50.0f, 157.0f / 119.0f, 0.5f, 10.0f); }
 
-inline std::vector<uint8_t> draw(const Program& prog, const Mesh& m) {
+inline std::vector<uint8_t> draw(const Program& prog, const Mesh& m, Topology topology) {
     constexpr int W = 157, H = 119;
     Framebuffer fb = std::move(Framebuffer::create(W, H, DepthFormat::D24S8).value());
     fb.clearColor(vec4(0.2f, 0.1f, 0.3f, 1.0f));
@@ -62,7 +62,9 @@ inline std::vector<uint8_t> draw(const Program& prog, const Mesh& m) {
     PipelineState st;
     st.viewport = {0, 0, W, H};
     st.depthTest = true;
+    st.lineWidth = topology == Topology::Lines ? 2.0f : 1.0f;
     DrawCall dc;
+    dc.topology = topology;
     dc.count = m.attribs.vertexCount;
     EXPECT_TRUE(r.draw(fb, st, prog, m.attribs, dc).ok());
     std::vector<uint8_t> out;
@@ -71,16 +73,19 @@ inline std::vector<uint8_t> draw(const Program& prog, const Mesh& m) {
     return out;
 }
 
-/// `prog` declares directColor, draws something, and gives fragment()'s pixels.
+/// `prog` declares directColor, draws something, and gives fragment()'s pixels, as triangles
+/// and as lines (each has its own inline path).
 inline void expectSamePixels(const Program& prog, const Mesh& m, const char* what) {
     DirectColor d;
     ASSERT_TRUE(prog.directColor(d)) << what;
-    const std::vector<uint8_t> direct = draw(prog, m);
-    const std::vector<uint8_t> generic = draw(Undirected(prog), m);
-    size_t background = 0;
-    for (size_t p = 0; p < direct.size(); p += 4) background += direct[p] == 51 ? 1 : 0;
-    EXPECT_LT(background, direct.size() / 4) << "something is drawn: " << what;
-    EXPECT_TRUE(direct == generic) << what;
+    for (Topology t : {Topology::Triangles, Topology::Lines, Topology::LineStrip}) {
+        const std::vector<uint8_t> direct = draw(prog, m, t);
+        const std::vector<uint8_t> generic = draw(Undirected(prog), m, t);
+        size_t background = 0;
+        for (size_t p = 0; p < direct.size(); p += 4) background += direct[p] == 51 ? 1 : 0;
+        EXPECT_LT(background, direct.size() / 4 - 500) << "something is drawn: " << what;
+        EXPECT_TRUE(direct == generic) << what << ", topology " << int(t);
+    }
 }
 
 }  // namespace sgl::direct_check

@@ -97,6 +97,45 @@ int shadeSingle(const FragmentContext& ctx, int px, int py, bool frontFacing,
     return processQuad(ctx, quad, depth);
 }
 
+// shadeSingle for a DirectColor program (shader.h) whose fragment operations are replace
+// without blending: only the fragment itself is computed, with the same expressions as
+// shadeSingle's lane for it followed by processQuad (no helper lanes: such a program takes no
+// derivatives). The line's parameterisation gives the weights.
+template <typename Param>
+int shadeDirect(const FragmentContext& ctx, int px, int py, const LineSetup& l, Param param) {
+    double lin[2], per[2], z, q;
+    param(px, py, lin, per, z, q);
+    const double depth = clampDepth(z);
+    Framebuffer& fb = *ctx.framebuffer;
+    const DepthFormat fmt = fb.depthFormat();
+    uint32_t key = 0;
+    uint32_t* stored = nullptr;
+    if (ctx.depthTest) {
+        key = depthToKey(fmt, depth);
+        stored = fb.depthKeys() + size_t(py) * size_t(fb.width()) + size_t(px);
+        if (!compare(ctx.state->depthFunc, key, *stored)) return 0;
+    }
+    const DirectColor& dc = ctx.directColor;
+    const float p1 = float(per[1]), s1 = float(lin[1]);
+    float c[4] = {dc.constant.x, dc.constant.y, dc.constant.z, dc.constant.w};
+    for (int k = 0; k < dc.count; ++k) {
+        const int v = dc.first + k, o = ShadedVertices::VaryingOffset + v;
+        switch (ctx.layout.interpolation[size_t(v)]) {
+            case Interpolation::Flat: c[k] = l.provoking[o]; break;
+            case Interpolation::Smooth:
+                c[k] = l.vertex[0][o] + p1 * (l.vertex[1][o] - l.vertex[0][o]);
+                break;
+            case Interpolation::NoPerspective:
+                c[k] = l.vertex[0][o] + s1 * (l.vertex[1][o] - l.vertex[0][o]);
+                break;
+        }
+    }
+    if (ctx.depthWrite) *stored = key;
+    uint8_t* dst = fb.color(px, py);
+    for (int k = 0; k < 4; ++k) dst[k] = floatToUnorm8(c[k]);
+    return 1;
+}
+
 }  // namespace
 
 int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRect& rect) {
@@ -174,6 +213,8 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
 
     int written = 0;
     FragmentQuad quad;
+    // A DirectColor program with replace-only fragment operations: the one fragment alone.
+    const bool direct = ctx.direct && !ctx.blend && ctx.colorWriteAll && !ctx.writesDepth;
     for (int64_t i = iLo; i <= iHi; ++i) {
         // Minor coordinate of the segment at this centre: N = n0 + (c - m0) * dn / dm, kept
         // as the exact fraction num / den.
@@ -186,7 +227,10 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
         if (startInDiamond && i == startMaj && wi == 1) jLo = jHi = startMin;  // the start pixel
         for (int64_t j = std::max<int64_t>(jLo, rMinLo); j <= std::min<int64_t>(jHi, rMinHi); ++j) {
             const int px = int(xMajor ? i : j), py = int(xMajor ? j : i);
-            written += shadeSingle(ctx, px, py, l.frontFacing, l.vertex, l.provoking, 2, param, quad);
+            if (direct)
+                written += shadeDirect(ctx, px, py, l, param);
+            else
+                written += shadeSingle(ctx, px, py, l.frontFacing, l.vertex, l.provoking, 2, param, quad);
         }
     }
     return written;
