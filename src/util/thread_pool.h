@@ -4,6 +4,11 @@
 // when all are done. The same code path serves 1 and N threads: with one thread the caller
 // runs every index itself, in order. Jobs write disjoint data (tiles never share pixels), so
 // results do not depend on the thread count or on which thread ran which index.
+//
+// A draw calls parallelFor a few dozen times (per batch: set-up, then tiles), so waking a
+// sleeping worker (a futex, then the scheduler: tens of microseconds on a VM) would cost more
+// than the parallel work gains on a small frame. Workers and the caller therefore spin for a
+// short while (SpinMicros) before they block.
 #pragma once
 
 #include <atomic>
@@ -47,9 +52,9 @@ class ThreadPool {
     const std::function<void(uint32_t)>* job_ = nullptr;
     uint32_t count_ = 0;
     std::atomic<uint32_t> next_{0};
-    int running_ = 0;          ///< workers still inside the current job
-    uint64_t generation_ = 0;  ///< bumped per job so each worker joins each job once
-    bool stop_ = false;
+    std::atomic<int> running_{0};          ///< workers still inside the current job
+    std::atomic<uint64_t> generation_{0};  ///< bumped per job so each worker joins each job once
+    std::atomic<bool> stop_{false};
 };
 
 }  // namespace sgl
