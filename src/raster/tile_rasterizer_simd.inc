@@ -179,6 +179,7 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
 
     VaryingPlan plan;
     plan.prepare(ctx.layout, t);
+    const bool needQ = plan.persp || ctx.readsFragCoord || !fast;
     FragmentQuad quad;
     quad.gl_FrontFacing = t.frontFacing;
 
@@ -251,8 +252,9 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
 
             // Perspective-correct weights w_k = l_k / w_clip,k / sum_j l_j / w_clip,j (only
             // those of vertices 1 and 2 are used), gl_FragCoord.w = that sum.
-            const D4 l0 = e0 * invArea2;
-            const D4 q = l0 * w0 + l1 * w1 + l2 * w2;
+            // (Not needed without smooth varyings or gl_FragCoord: a constant colour.)
+            D4 q = D4::splat(0.0);
+            if (needQ) q = e0 * invArea2 * w0 + l1 * w1 + l2 * w2;
             F4 p1 = F4::splat(0.0f), p2 = p1, s1 = p1, s2 = p1;
             if (plan.persp) {
                 p1 = convert<float>(l1 * w1 / q);
