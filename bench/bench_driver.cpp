@@ -182,6 +182,66 @@ std::string fmtRss(const Run& r) {
     return r.ok ? sgl::stringPrintf("%.0f", double(r.rssKb) / 1024.0) : "–";
 }
 
+/// One row of the table, kept for the targets section.
+struct RowResult {
+    std::string size, mesh, mode;
+    int threads = 0;
+    Run run[PeerCount];
+};
+
+/// The targets of issue #5, checked against this run's rows: for every row a target covers,
+/// every softgl peer that ran it must reach the fps ratio (llvmpipe ms / softgl ms), and no
+/// softgl peer may use more peak memory than llvmpipe.
+std::string targetsSection(const std::vector<RowResult>& rows) {
+    struct Target {
+        const char* what;
+        double ratio;  ///< 0: the memory target
+        bool (*covers)(const RowResult&);
+    };
+    const Target targets[] = {
+        {"every bunny 1920x1080 mode at least 4x llvmpipe's fps", 4.0,
+         [](const RowResult& r) { return r.size == "1920x1080" && r.mesh == "bunny" && r.mode != "clear"; }},
+        {"the 1M sphere at least 3x", 3.0,
+         [](const RowResult& r) { return r.mesh == "sphere-1M"; }},
+        {"the fill-bound small-bunny phong at least 1.5x", 1.5,
+         [](const RowResult& r) { return r.mesh == "bunny-npm" && r.mode == "phong"; }},
+        {"peak memory no higher than llvmpipe's", 0.0, [](const RowResult&) { return true; }},
+    };
+    std::ostringstream out;
+    out << "## Targets (issue #5), checked on this run\n\n"
+           "| target | rows | met | worst (row: softgl peer) |\n|---|--:|--:|---|\n";
+    for (const Target& t : targets) {
+        int n = 0, met = 0;
+        double worst = 1e300;
+        std::string worstRow = "–";
+        for (const RowResult& r : rows) {
+            if (!t.covers(r) || !r.run[Mesa].ok) continue;
+            bool ok = true, any = false;
+            for (int p = Cpp; p <= Gl; ++p) {
+                if (!peerRuns(Peer(p), r.mode) || !r.run[p].ok) continue;
+                any = true;
+                const double v = t.ratio > 0 ? r.run[Mesa].ms / r.run[p].ms
+                                             : double(r.run[Mesa].rssKb) / double(r.run[p].rssKb);
+                const double need = t.ratio > 0 ? t.ratio : 1.0;
+                ok = ok && v >= need;
+                if (v < worst) {
+                    worst = v;
+                    worstRow = sgl::stringPrintf("%s %s %s %d thr: %s %.2f×%s", r.size.c_str(),
+                                                 r.mesh.c_str(), r.mode.c_str(), r.threads,
+                                                 kPeerName[p], v, t.ratio > 0 ? "" : " (memory)");
+                }
+            }
+            if (!any) continue;
+            ++n;
+            met += ok ? 1 : 0;
+        }
+        out << "| " << t.what << " | " << n << " | " << met << " | " << worstRow << " |\n";
+    }
+    out << "\nA row meets a speed target when every softgl peer that ran it reaches the ratio "
+           "at that thread count; the memory target compares peak RSS (llvmpipe / softgl).\n\n";
+    return out.str();
+}
+
 std::vector<std::string> split(const std::string& s, char sep) {
     std::vector<std::string> out;
     std::stringstream ss(s);
@@ -240,7 +300,8 @@ int main(int argc, char** argv) {
 
     std::ostringstream table;
     std::vector<std::string> problems;
-    std::string mesaVersion;
+    std::string mesaVersion, softglInfo;
+    std::vector<RowResult> rows;
     table << "| size | mesh | mode | thr | softgl C++ ms | softgl GL ms | llvmpipe ms | "
              "fps ratio C++ | fps ratio GL | peak RSS MiB C++ / GL / llvmpipe | "
              "differing px C++ / GL (>16 levels) |\n"
@@ -262,6 +323,7 @@ int main(int argc, char** argv) {
                     r[p] = runPeer(o, Peer(p), mesh, mode, w, h, threads);
                     if (!r[p].ok) problems.push_back(r[p].error);
                     if (p == Mesa && r[p].ok) mesaVersion = r[p].info;
+                    if (p == Cpp && r[p].ok) softglInfo = r[p].info;
                     if (csv)
                         std::fprintf(csv, "%dx%d,%s,%s,%d,%s,%.4f,%s,%ld,%d\n", w, h,
                                      mesh.name.c_str(), mode.c_str(), threads, kPeerName[p],
@@ -302,6 +364,16 @@ int main(int argc, char** argv) {
                     fmtRss(r[Cpp]).c_str(), fmtRss(r[Gl]).c_str(), fmtRss(r[Mesa]).c_str(),
                     diffs[0].c_str(), diffs[1].c_str());
                 table << row << "\n";
+                RowResult rr;
+                rr.size = sgl::stringPrintf("%dx%d", w, h);
+                rr.mesh = mesh.name;
+                rr.mode = mode;
+                rr.threads = threads;
+                for (int p = 0; p < PeerCount; ++p) rr.run[p] = r[p];
+                rr.run[Cpp].image.clear();
+                rr.run[Gl].image.clear();
+                rr.run[Mesa].image.clear();
+                rows.push_back(std::move(rr));
                 std::printf("%s\n", row.c_str());
                 std::fflush(stdout);
             }
@@ -311,7 +383,12 @@ int main(int argc, char** argv) {
 
     std::ostringstream doc;
     doc << table.str() << "\n";
+    doc << targetsSection(rows);
     if (!mesaVersion.empty()) doc << "llvmpipe: `" << mesaVersion << "`.\n\n";
+    if (!softglInfo.empty())
+        doc << "softgl (last C++ peer run; the triangle kernel build is the CPU's best unless "
+               "SOFTGL_SIMD names one): `"
+            << softglInfo << "`.\n\n";
     if (problems.empty()) {
         doc << "Every peer ran every scene; softgl's images are identical across thread "
                "counts.\n";

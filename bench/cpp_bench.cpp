@@ -10,6 +10,7 @@
 #include "bench_scene.h"
 #include "math/mat.h"
 #include "raster/pipeline.h"
+#include "raster/tile_rasterizer.h"
 #include "shader/builtin_programs.h"
 
 namespace {
@@ -125,8 +126,9 @@ int main(int argc, char** argv) {
     s.phong.shininess = BENCH_SHININESS;
     s.phong.light = light;
 
-    char info[64];
-    std::snprintf(info, sizeof info, "softgl-cpp threads=%d", sgl::ThreadPool::defaultThreads());
+    char info[96];
+    std::snprintf(info, sizeof info, "softgl-cpp threads=%d simd=%s",
+                  sgl::ThreadPool::defaultThreads(), sgl::simdTargetName(sgl::simdTarget()));
     const int ok = bench_run(&args, frame, &s, pixels.data(), info);
     bench_mesh_free(&mesh);
     return ok && !s.failed ? 0 : 1;

@@ -103,7 +103,7 @@ run_kind=$([ $quick -eq 1 ] && echo "quick run" || echo "full run")
   echo "  during the run: $load_during (2 cores: above 2 the peers shared the CPUs)."
   echo "  **The machine is shared with other work and noisy**: compare numbers within one run"
   echo "  (the peers of a row ran back to back), not across runs."
-  echo "- llvmpipe: Mesa $mesa (libosmesa6). Compiler: $cxx, release build (-O2)."
+  echo "- llvmpipe: Mesa $mesa (libosmesa6). Compiler: $cxx, release build (-O3 for shader, raster and gl, -O2 elsewhere)."
   echo "- softgl: commit $commit$([ "$dirty" -gt 0 ] && echo ", with $dirty uncommitted change(s) in src/")."
   echo
   echo "## What runs"
