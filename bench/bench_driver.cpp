@@ -46,6 +46,10 @@ struct Options {
     std::vector<MeshSpec> meshes;
     MeshSpec clear{"-", "-", 10, 50, 5};
     std::vector<std::string> modes{"black", "lambert", "phong", "immediate", "wire"};
+    /// Processes per peer and row, run interleaved (peer A, B, C, A, B, C, ...); the row
+    /// reports the one with the median time. A shared machine's slow spells then hit every
+    /// peer alike instead of one peer's only process.
+    int processes = 1;
 };
 
 // Which peers run a mode: the C++ API has no immediate mode, the GL API no GLSL.
@@ -278,6 +282,8 @@ int main(int argc, char** argv) {
             o.sizes.emplace_back(w, h);
         } else if (a == "--threads" && need(1)) {
             for (const auto& t : split(argv[++i], ',')) o.threads.push_back(std::atoi(t.c_str()));
+        } else if (a == "--processes" && need(1)) {
+            o.processes = std::max(1, std::atoi(argv[++i]));
         } else if (a == "--modes" && need(1)) {
             o.modes = split(argv[++i], ',');
         } else if (a == "--mesh" && need(5)) {
@@ -318,9 +324,26 @@ int main(int argc, char** argv) {
             std::map<int, std::vector<uint8_t>> softglByThreads[PeerCount];
             for (int threads : o.threads) {
                 Run r[PeerCount];
+                std::vector<Run> tries[PeerCount];
+                for (int rep = 0; rep < o.processes; ++rep)
+                    for (int p = 0; p < PeerCount; ++p)
+                        if (peerRuns(Peer(p), mode))
+                            tries[p].push_back(runPeer(o, Peer(p), mesh, mode, w, h, threads));
                 for (int p = 0; p < PeerCount; ++p) {
                     if (!peerRuns(Peer(p), mode)) continue;
-                    r[p] = runPeer(o, Peer(p), mesh, mode, w, h, threads);
+                    // The median process by time (any failure is reported and wins, so a
+                    // problem is never hidden by the other processes); peak RSS the largest.
+                    std::vector<Run>& t = tries[p];
+                    std::sort(t.begin(), t.end(), [](const Run& a, const Run& b) {
+                        return a.ok != b.ok ? !a.ok : a.ms < b.ms;
+                    });
+                    r[p] = t[t.front().ok ? t.size() / 2 : 0];
+                    for (const Run& x : t) r[p].rssKb = std::max(r[p].rssKb, x.rssKb);
+                    if (t.size() > 1) {
+                        std::string all;
+                        for (const Run& x : t) all += (all.empty() ? "" : "|") + x.runs;
+                        r[p].runs = all;
+                    }
                     if (!r[p].ok) problems.push_back(r[p].error);
                     if (p == Mesa && r[p].ok) mesaVersion = r[p].info;
                     if (p == Cpp && r[p].ok) softglInfo = r[p].info;

@@ -52,15 +52,17 @@ if [ $quick -eq 1 ]; then
   sizes=(--size 640x480)
   meshes=(--mesh bunny "$m/bunny00.off" 1 2 3)
   clear=(--clear 2 10 3)
+  processes=1
   frames_desc="bunny 1 + 3 × 2, clear 2 + 3 × 10"
   micro_time=0.01
 else
   sizes=(--size 1920x1080 --size 640x480)
-  meshes=(--mesh bunny-npm "$m/bunny_npm.off" 3 20 5
-          --mesh bunny "$m/bunny00.off" 2 8 5
-          --mesh sphere-1M sphere 1 2 5)
-  clear=(--clear 5 100 5)
-  frames_desc="bunny-npm 3 + 5 × 20, bunny 2 + 5 × 8, sphere-1M 1 + 5 × 2, clear 5 + 5 × 100"
+  meshes=(--mesh bunny-npm "$m/bunny_npm.off" 3 20 3
+          --mesh bunny "$m/bunny00.off" 2 8 3
+          --mesh sphere-1M sphere 1 2 3)
+  clear=(--clear 5 100 3)
+  processes=3
+  frames_desc="bunny-npm 3 + 3 × 20, bunny 2 + 3 × 8, sphere-1M 1 + 3 × 2, clear 5 + 3 × 100, in each of $processes processes per peer"
   micro_time=0.2
 fi
 
@@ -72,7 +74,7 @@ sampler=$!
 trap 'kill "$sampler" 2>/dev/null || true' EXIT
 status=0
 "$build/bench/bench_driver" --bin "$build/bench" --out "$out" --table "$out/table.md" \
-  --threads 1,2 "${sizes[@]}" "${clear[@]}" "${meshes[@]}" || status=$?
+  --threads 1,2 --processes $processes "${sizes[@]}" "${clear[@]}" "${meshes[@]}" || status=$?
 export GLIBC_TUNABLES=glibc.malloc.trim_threshold=268435456
 SOFTGL_THREADS=1 "$build/bench/micro_bench" --benchmark_min_time=$micro_time \
   > "$out/micro.txt" 2> "$out/micro.err" || status=$?
@@ -130,7 +132,10 @@ run_kind=$([ $quick -eq 1 ] && echo "quick run" || echo "full run")
   echo "224 × 224: 1,003,520 triangles, 501,762 shared vertices, generated). Every peer runs in its"
   echo "own process with GLIBC_TUNABLES=glibc.malloc.trim_threshold=268435456 and"
   echo "LP_NUM_THREADS = SOFTGL_THREADS = thr. Frames: after warm-up frames, RUNS runs of FRAMES"
-  echo "frames each, and the median run's mean ms per frame ($frames_desc)."
+  echo "frames each, and the median run's mean ms per frame; each peer runs in several processes"
+  echo "per row, interleaved with the other peers' (A, B, C, A, B, C, ...), and the row reports"
+  echo "the median process, so a slow spell of the shared machine hits every peer alike"
+  echo "($frames_desc)."
   echo
   echo "Columns: **fps ratio** = llvmpipe ms / softgl ms (softgl's frames per second over"
   echo "llvmpipe's; above 1 softgl is faster). **Peak RSS** = VmHWM of each process (mesh data"
