@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "gl/attrib_stack.h"
 #include "gl/enums.h"
@@ -706,11 +707,60 @@ void Context::drawRecorded(GLenum mode, const std::vector<ImmediateVertex>& v, R
     drawVertices(mode, v, v.size(), has);
 }
 
-void Context::drawVertices(GLenum mode, const std::vector<ImmediateVertex>& v, size_t count,
+namespace {
+
+// Records are compared and hashed as bytes: there must be no padding in them.
+static_assert(sizeof(ImmediateVertex) == 16 * sizeof(float));
+
+uint64_t hashRecord(const ImmediateVertex& v) {
+    uint32_t w[sizeof(ImmediateVertex) / 4];
+    std::memcpy(w, &v, sizeof w);
+    uint64_t h = 0x9e3779b97f4a7c15ull;
+    for (uint32_t x : w) h = (h ^ x) * 0xff51afd7ed558ccdull;
+    return h ^ (h >> 32);
+}
+
+}  // namespace
+
+bool Context::dedupeVertices(const std::vector<ImmediateVertex>& v, size_t count) {
+    // A mesh sent vertex by vertex repeats each vertex about six times (once per triangle
+    // using it); drawn indexed over its distinct records, each is shaded once. Records are
+    // compared byte for byte, so merged vertices have identical inputs and, the vertex stage
+    // being a function of its inputs, identical outputs: the image is the same.
+    if (count < 96) return false;
+    size_t cap = 256;
+    while (cap < 2 * count) cap *= 2;
+    dedupeTable_.assign(cap, UINT32_MAX);
+    uniqueVertices_.clear();
+    dedupeIndices_.resize(count);
+    for (size_t i = 0; i < count; ++i) {
+        size_t at = size_t(hashRecord(v[i])) & (cap - 1);
+        for (;;) {
+            const uint32_t u = dedupeTable_[at];
+            if (u == UINT32_MAX) {
+                dedupeTable_[at] = uint32_t(uniqueVertices_.size());
+                dedupeIndices_[i] = uint32_t(uniqueVertices_.size());
+                uniqueVertices_.push_back(v[i]);
+                break;
+            }
+            if (std::memcmp(&uniqueVertices_[u], &v[i], sizeof(ImmediateVertex)) == 0) {
+                dedupeIndices_[i] = u;
+                break;
+            }
+            at = (at + 1) & (cap - 1);
+        }
+    }
+    // Worth an indexed draw only when a good share repeats.
+    return uniqueVertices_.size() * 4 <= count * 3;
+}
+
+void Context::drawVertices(GLenum mode, const std::vector<ImmediateVertex>& vIn, size_t count,
                            RecordedArrays has) {
     if (count == 0) return;
+    const bool indexed = dedupeVertices(vIn, count);
+    const std::vector<ImmediateVertex>& v = indexed ? uniqueVertices_ : vIn;
     VertexAttribs attribs;
-    attribs.vertexCount = uint32_t(count);
+    attribs.vertexCount = uint32_t(indexed ? v.size() : count);
     immediateAttrib(attribs.attrib[attrib::Position], v, offsetof(ImmediateVertex, position), 4);
     if (has.color)
         immediateAttrib(attribs.attrib[attrib::Color], v, offsetof(ImmediateVertex, color), 4);
@@ -722,6 +772,10 @@ void Context::drawVertices(GLenum mode, const std::vector<ImmediateVertex>& v, s
     if (has.edgeFlag) immediateAttrib(attribs.edgeFlag, v, offsetof(ImmediateVertex, edgeFlag), 1);
     DrawCall call;
     call.count = uint32_t(count);
+    if (indexed) {
+        call.indexType = IndexType::UInt32;
+        call.indices = dedupeIndices_.data();
+    }
     draw(mode, attribs, call);
 }
 

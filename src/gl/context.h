@@ -249,6 +249,11 @@ class Context {
                       RecordedArrays has);
     /// Draws the complete primitives of a long glBegin/glEnd so far (context.cpp).
     void drawImmediatePart();
+    /// Finds the distinct records among v[0, count) (uniqueVertices_, with dedupeIndices_
+    /// naming each vertex's record); true when an indexed draw over them is worth it.
+    bool dedupeVertices(const std::vector<ImmediateVertex>& v, size_t count);
+    std::vector<ImmediateVertex> uniqueVertices_;
+    std::vector<uint32_t> dedupeIndices_, dedupeTable_;
     /// Fills `attribs` from the enabled client arrays; false when nothing can be drawn (no
     /// vertex array, unless !requireVertex, or a mapped source buffer). `vertexCount` bounds
     /// the indices the draw may use; buffer-backed arrays lower it to what their store holds.

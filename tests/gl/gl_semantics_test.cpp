@@ -605,3 +605,73 @@ TEST_F(GlTest, ColorMaterialTracksTheCurrentColour) {
 }
 
 }  // namespace
+
+// ---- Immediate mode drawn over its distinct vertices (Context::dedupeVertices) ------------
+
+namespace {
+
+// A lit 16 x 16 grid, every corner of every triangle sent separately, so each vertex repeats.
+struct Corner {
+    float pos[3], normal[3], color[4];
+};
+std::vector<Corner> gridCorners() {
+    std::vector<Corner> out;
+    auto at = [](int i, int j) {
+        const float x = float(i) / 8.0f - 1.0f, y = float(j) / 8.0f - 1.0f;
+        return Corner{{x * 0.9f, y * 0.9f, 0.3f * std::sin(3.0f * x) * std::cos(2.0f * y)},
+                      {0.3f * x, 0.2f * y, 1.0f},
+                      {0.5f + 0.5f * x, 0.5f - 0.5f * y, 0.7f, 1.0f}};
+    };
+    for (int j = 0; j < 16; ++j)
+        for (int i = 0; i < 16; ++i)
+            for (auto [a, b] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 0}, {1, 1}, {0, 1}})
+                out.push_back(at(i + a, j + b));
+    return out;
+}
+
+void setupLitScene() {
+    glClearColor(0.1f, 0.1f, 0.2f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glEnable(GL_LIGHTING);
+    glEnable(GL_LIGHT0);
+    glEnable(GL_COLOR_MATERIAL);
+    glEnable(GL_NORMALIZE);
+    const GLfloat lightPos[] = {1.0f, 1.5f, 2.0f, 1.0f};
+    glLightfv(GL_LIGHT0, GL_POSITION, lightPos);
+    glLightf(GL_LIGHT0, GL_QUADRATIC_ATTENUATION, 0.1f);
+}
+
+}  // namespace
+
+TEST_F(GlTest, ImmediateModeOverDistinctVerticesMatchesDrawArrays) {
+    init(96, 80);
+    const std::vector<Corner> corners = gridCorners();
+    for (GLenum mode : {GLenum(GL_TRIANGLES), GLenum(GL_LINES)}) {
+        setupLitScene();
+        glBegin(mode);
+        for (const Corner& c : corners) {
+            glColor4fv(c.color);
+            glNormal3fv(c.normal);
+            glVertex3fv(c.pos);
+        }
+        glEnd();
+        const std::vector<unsigned char> immediate = ctx().pixels();
+        setupLitScene();
+        glEnableClientState(GL_VERTEX_ARRAY);
+        glEnableClientState(GL_NORMAL_ARRAY);
+        glEnableClientState(GL_COLOR_ARRAY);
+        glVertexPointer(3, GL_FLOAT, sizeof(Corner), corners[0].pos);
+        glNormalPointer(GL_FLOAT, sizeof(Corner), corners[0].normal);
+        glColorPointer(4, GL_FLOAT, sizeof(Corner), corners[0].color);
+        glDrawArrays(mode, 0, GLsizei(corners.size()));
+        glDisableClientState(GL_VERTEX_ARRAY);
+        glDisableClientState(GL_NORMAL_ARRAY);
+        glDisableClientState(GL_COLOR_ARRAY);
+        EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+        size_t lit = 0;
+        for (size_t i = 0; i < immediate.size(); i += 4) lit += immediate[i + 2] != 51 ? 1 : 0;
+        EXPECT_GT(lit, 500u) << "mode " << mode << ": the grid is drawn";
+        EXPECT_TRUE(immediate == ctx().pixels()) << "mode " << mode;
+    }
+}
