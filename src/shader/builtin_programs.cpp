@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "util/simd.h"
 
@@ -144,7 +145,12 @@ void BlinnPhongProgram::fragment(FragmentQuad& quad) const {
     const F4 cr = F4::splat(ka.x) + F4::splat(kd.x) * diffuse + F4::splat(ks.x) * sp;
     const F4 cg = F4::splat(ka.y) + F4::splat(kd.y) * diffuse + F4::splat(ks.y) * sp;
     const F4 cb = F4::splat(ka.z) + F4::splat(kd.z) * diffuse + F4::splat(ks.z) * sp;
-    for (int i = 0; i < 4; ++i) quad.gl_FragColor[i] = vec4(cr[i], cg[i], cb[i], 1.0f);
+    const F4 channels[4] = {cr, cg, cb, F4::splat(1.0f)};
+    F4 rgba[4];
+    simd_native::transpose4(channels, rgba);
+    static_assert(sizeof(vec4) == sizeof(F4::Raw));
+    for (int i = 0; i < 4; ++i)
+        std::memcpy(static_cast<void*>(&quad.gl_FragColor[i]), &rgba[i].v, sizeof(vec4));
 }
 
 void DepthViewProgram::vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const {
