@@ -2,7 +2,7 @@
 # The triangle kernel's builds are compiled with different -m flags (src/raster/CMakeLists.txt).
 # An inline function emitted out of line by the AVX2 build could be picked by the linker for
 # every caller and then crash a CPU without AVX2, so each build's object may define only
-# symbols of its own namespace sgl::simd_<build>. Arguments: the objects of softgl_raster.
+# functions of its own namespace sgl::simd_<build>. Arguments: the objects of softgl_raster.
 status=0
 found=0
 for obj in "$@"; do
@@ -13,8 +13,10 @@ for obj in "$@"; do
         *) continue ;;
     esac
     found=$((found + 1))
-    # Externally visible definitions: upper-case nm types (T, W, V, D, B, R, ...).
-    bad=$(nm -C --defined-only "$obj" | awk '$2 ~ /^[A-Z]$/' | grep -v "sgl::$ns::")
+    # Externally visible code: nm types T (text), W (weak, untagged: inline functions) and i
+    # (indirect functions). Data is left out: weak objects (V) such as the typeinfo and
+    # exception-handling references UBSan and EH emit carry no instructions.
+    bad=$(nm -C --defined-only "$obj" | awk '$2 ~ /^[TWi]$/' | grep -v "sgl::$ns::")
     if [ -n "$bad" ]; then
         echo "$obj defines symbols outside sgl::$ns:"
         echo "$bad"
