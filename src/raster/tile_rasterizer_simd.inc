@@ -279,8 +279,8 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
                 continue;
             }
             plan.apply(p1, p2, s1, s2, quad);
-            // gl_FragCoord (and gl_FragDepth's preset) for programs that read it, and always
-            // for processQuad, which takes the depth test's z from it.
+            // gl_FragCoord for programs that read it, and always for processQuad, which
+            // presets gl_FragDepth from its z.
             if (ctx.readsFragCoord || !fast) {
                 const F4 fragX = F4::splat(float(qx)) + laneX;
                 const F4 fz = convert<float>(depth), fw = convert<float>(q);
@@ -308,7 +308,8 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
             if (!mask) continue;
             uint8_t px[16];
             packUnorm8(quad.gl_FragColor, px);
-            written += writeQuad(whole && mask == 0xf, mask, keys, U4::load(reinterpret_cast<const uint32_t*>(px)), qx, qy, row0, row1);
+            const U4 packed = U4::load(reinterpret_cast<const uint32_t*>(px));
+            written += writeQuad(whole && mask == 0xf, mask, keys, packed, qx, qy, row0, row1);
         }
     }
     return written;
