@@ -204,7 +204,9 @@ std::string targetsSection(const std::vector<RowResult>& rows) {
     };
     const Target targets[] = {
         {"every bunny 1920x1080 mode at least 4x llvmpipe's fps", 4.0,
-         [](const RowResult& r) { return r.size == "1920x1080" && r.mesh == "bunny" && r.mode != "clear"; }},
+         [](const RowResult& r) {
+             return r.size == "1920x1080" && r.mesh == "bunny" && r.mode != "clear";
+         }},
         {"the 1M sphere at least 3x", 3.0,
          [](const RowResult& r) { return r.mesh == "sphere-1M"; }},
         {"the fill-bound small-bunny phong at least 1.5x", 1.5,

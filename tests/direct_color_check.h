@@ -17,7 +17,7 @@
 namespace sgl::direct_check {
 
 class Undirected final : public Program {
-public:
+  public:
     explicit Undirected(const Program& p) : p_(p) {}
     VaryingLayout layout() const override { return p_.layout(); }
     void vertex(const VertexAttribs& in, uint32_t i, VertexOut& out) const override {
@@ -27,7 +27,7 @@ public:
     bool readsFragCoord() const override { return p_.readsFragCoord(); }
     bool mayDiscard() const override { return p_.mayDiscard(); }
 
-private:
+  private:
     const Program& p_;
 };
 

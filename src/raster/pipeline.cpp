@@ -439,13 +439,15 @@ void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats) {
                 // rasterization, scattered in memory.
                 if (ic + 2 < cmds.size() && commandKind(cmds[ic + 2]) == CommandKind::Triangle) {
                     const TriangleSetup& t2 = k.triangles[commandIndex(cmds[ic + 2])];
-                    for (const float* v : t2.vertex) __builtin_prefetch(v + ShadedVertices::VaryingOffset);
+                    for (const float* v : t2.vertex)
+                        __builtin_prefetch(v + ShadedVertices::VaryingOffset);
                 }
                 // The setup record of the one after that (about 200 bytes).
                 if (ic + 3 < cmds.size() && commandKind(cmds[ic + 3]) == CommandKind::Triangle) {
                     const char* t3 =
                         reinterpret_cast<const char*>(&k.triangles[commandIndex(cmds[ic + 3])]);
-                    for (size_t o = 0; o < sizeof(TriangleSetup); o += 64) __builtin_prefetch(t3 + o);
+                    for (size_t o = 0; o < sizeof(TriangleSetup); o += 64)
+                        __builtin_prefetch(t3 + o);
                 }
                 switch (commandKind(c)) {
                     case CommandKind::Triangle:

@@ -121,7 +121,9 @@ int shadeDirect(const FragmentContext& ctx, int px, int py, const LineSetup& l, 
     for (int k = 0; k < dc.count; ++k) {
         const int v = dc.first + k, o = ShadedVertices::VaryingOffset + v;
         switch (ctx.layout.interpolation[size_t(v)]) {
-            case Interpolation::Flat: c[k] = l.provoking[o]; break;
+            case Interpolation::Flat:
+                c[k] = l.provoking[o];
+                break;
             case Interpolation::Smooth:
                 c[k] = l.vertex[0][o] + p1 * (l.vertex[1][o] - l.vertex[0][o]);
                 break;
@@ -230,7 +232,8 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
             if (direct)
                 written += shadeDirect(ctx, px, py, l, param);
             else
-                written += shadeSingle(ctx, px, py, l.frontFacing, l.vertex, l.provoking, 2, param, quad);
+                written +=
+                    shadeSingle(ctx, px, py, l.frontFacing, l.vertex, l.provoking, 2, param, quad);
         }
     }
     return written;
@@ -288,8 +291,10 @@ using TriangleKernel = int (*)(const FragmentContext&, const TriangleSetup&, con
 
 TriangleKernel kernelOf(SimdTarget t) {
     switch (t) {
-        case SimdTarget::Scalar: return simd_scalar::rasterizeTriangle;
-        case SimdTarget::Vector: return simd_vector::rasterizeTriangle;
+        case SimdTarget::Scalar:
+            return simd_scalar::rasterizeTriangle;
+        case SimdTarget::Vector:
+            return simd_vector::rasterizeTriangle;
         case SimdTarget::Avx2:
 #if SGL_HAVE_AVX2_BUILD
             return simd_avx2::rasterizeTriangle;
@@ -324,9 +329,12 @@ std::atomic<int>& currentTarget() {
 
 const char* simdTargetName(SimdTarget t) {
     switch (t) {
-        case SimdTarget::Scalar: return "scalar";
-        case SimdTarget::Vector: return "vector";
-        case SimdTarget::Avx2: return "avx2";
+        case SimdTarget::Scalar:
+            return "scalar";
+        case SimdTarget::Vector:
+            return "vector";
+        case SimdTarget::Avx2:
+            return "avx2";
     }
     return "?";
 }
@@ -334,7 +342,8 @@ const char* simdTargetName(SimdTarget t) {
 bool simdTargetSupported(SimdTarget t) {
     switch (t) {
         case SimdTarget::Scalar:
-        case SimdTarget::Vector: return true;
+        case SimdTarget::Vector:
+            return true;
         case SimdTarget::Avx2:
 #if SGL_HAVE_AVX2_BUILD
             return __builtin_cpu_supports("avx2");

@@ -4,10 +4,10 @@
 // (perspective-correct, flat or noperspective) and hands each quad to fragment_ops.
 #pragma once
 
+#include <cstdint>
+
 #include "raster/fragment_ops.h"
 #include "raster/setup.h"
-
-#include <cstdint>
 
 namespace sgl {
 

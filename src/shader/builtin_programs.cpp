@@ -108,9 +108,7 @@ V3 loadVarying3(const FragmentQuad& q, int slot) {
     return {F4::load(q.varyings[slot]), F4::load(q.varyings[slot + 1]),
             F4::load(q.varyings[slot + 2])};
 }
-F4 dot3(const V3& a, const V3& b) {
-    return F4::splat(0.0f) + a.x * b.x + a.y * b.y + a.z * b.z;
-}
+F4 dot3(const V3& a, const V3& b) { return F4::splat(0.0f) + a.x * b.x + a.y * b.y + a.z * b.z; }
 V3 safeNormalize4(const V3& v) {
     const F4 l = simd_native::sqrt(dot3(v, v));
     const auto ok = l > F4::splat(0.0f);

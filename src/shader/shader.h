@@ -51,7 +51,7 @@ struct AttribArray {
     }
     int byteStride() const;
 
-private:
+  private:
     vec4 fetchConverted(uint32_t index) const;
 };
 

@@ -35,17 +35,29 @@ namespace sgl::SGL_SIMD_NS {
 template <class T>
 struct LaneInt;
 template <>
-struct LaneInt<float> { using type = int32_t; };
+struct LaneInt<float> {
+    using type = int32_t;
+};
 template <>
-struct LaneInt<double> { using type = int64_t; };
+struct LaneInt<double> {
+    using type = int64_t;
+};
 template <>
-struct LaneInt<int32_t> { using type = int32_t; };
+struct LaneInt<int32_t> {
+    using type = int32_t;
+};
 template <>
-struct LaneInt<uint32_t> { using type = int32_t; };
+struct LaneInt<uint32_t> {
+    using type = int32_t;
+};
 template <>
-struct LaneInt<int64_t> { using type = int64_t; };
+struct LaneInt<int64_t> {
+    using type = int64_t;
+};
 template <>
-struct LaneInt<uint64_t> { using type = int64_t; };
+struct LaneInt<uint64_t> {
+    using type = int64_t;
+};
 
 /// Four lanes of T. Comparisons give a Lanes of same-width signed integers, -1 (all bits) where
 /// true and 0 where false, as the vector extensions do.
@@ -90,30 +102,30 @@ using L4 = Lanes<int64_t>;
 using UL4 = Lanes<uint64_t>;
 
 #if SGL_SIMD_SCALAR
-#define SGL_SIMD_BINOP(op)                                                        \
+#define SGL_SIMD_BINOP(op)                                         \
+    template <class T>                                             \
+    SGL_SIMD_INLINE Lanes<T> operator op(Lanes<T> a, Lanes<T> b) { \
+        Lanes<T> r;                                                \
+        for (int i = 0; i < 4; ++i) r.v[i] = T(a.v[i] op b.v[i]);  \
+        return r;                                                  \
+    }
+#define SGL_SIMD_CMPOP(op)                                                        \
     template <class T>                                                            \
-    SGL_SIMD_INLINE Lanes<T> operator op(Lanes<T> a, Lanes<T> b) {                \
-        Lanes<T> r;                                                               \
-        for (int i = 0; i < 4; ++i) r.v[i] = T(a.v[i] op b.v[i]);                 \
+    SGL_SIMD_INLINE typename Lanes<T>::Mask operator op(Lanes<T> a, Lanes<T> b) { \
+        typename Lanes<T>::Mask r;                                                \
+        for (int i = 0; i < 4; ++i) r.v[i] = (a.v[i] op b.v[i]) ? -1 : 0;         \
         return r;                                                                 \
     }
-#define SGL_SIMD_CMPOP(op)                                                                \
-    template <class T>                                                                    \
-    SGL_SIMD_INLINE typename Lanes<T>::Mask operator op(Lanes<T> a, Lanes<T> b) {         \
-        typename Lanes<T>::Mask r;                                                        \
-        for (int i = 0; i < 4; ++i) r.v[i] = (a.v[i] op b.v[i]) ? -1 : 0;                 \
-        return r;                                                                         \
-    }
 #else
-#define SGL_SIMD_BINOP(op)                                                        \
-    template <class T>                                                            \
-    SGL_SIMD_INLINE Lanes<T> operator op(Lanes<T> a, Lanes<T> b) {                \
-        return {a.v op b.v};                                                      \
+#define SGL_SIMD_BINOP(op)                                         \
+    template <class T>                                             \
+    SGL_SIMD_INLINE Lanes<T> operator op(Lanes<T> a, Lanes<T> b) { \
+        return {a.v op b.v};                                       \
     }
-#define SGL_SIMD_CMPOP(op)                                                                \
-    template <class T>                                                                    \
-    SGL_SIMD_INLINE typename Lanes<T>::Mask operator op(Lanes<T> a, Lanes<T> b) {         \
-        return {(typename Lanes<T>::Mask::Raw)(a.v op b.v)};                              \
+#define SGL_SIMD_CMPOP(op)                                                        \
+    template <class T>                                                            \
+    SGL_SIMD_INLINE typename Lanes<T>::Mask operator op(Lanes<T> a, Lanes<T> b) { \
+        return {(typename Lanes<T>::Mask::Raw)(a.v op b.v)};                      \
     }
 #endif
 SGL_SIMD_BINOP(+)

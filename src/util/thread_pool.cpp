@@ -59,7 +59,8 @@ void ThreadPool::workerLoop() {
     uint64_t seen = 0;
     for (;;) {
         // The job's fields are read after taking m_, under which parallelFor wrote them.
-        spinFor([&] { return stop_.load() || generation_.load(std::memory_order_acquire) != seen; });
+        spinFor(
+            [&] { return stop_.load() || generation_.load(std::memory_order_acquire) != seen; });
         {
             std::unique_lock<std::mutex> lock(m_);
             wake_.wait(lock, [&] { return stop_.load() || generation_.load() != seen; });

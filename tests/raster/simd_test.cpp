@@ -18,7 +18,7 @@ namespace {
 // Colours from every input the kernel computes: varyings, gl_FragCoord (x, y, z, w) and the
 // facing; discards lanes whose first varying is above 0.8 when `discard` is set.
 class ProbeProgram final : public Program {
-public:
+  public:
     Interpolation interpolation = Interpolation::Smooth;
     bool discard = false;
 
@@ -36,10 +36,10 @@ public:
     void fragment(FragmentQuad& q) const override {
         for (int i = 0; i < 4; ++i) {
             const vec4& f = q.gl_FragCoord[i];
-            q.gl_FragColor[i] = vec4(q.varying(0, i) * 0.5f + f.z * 0.5f,
-                                     q.varying(1, i) + f.w * 0.25f,
-                                     q.varying(2, i) * (q.gl_FrontFacing ? 1.0f : 0.5f),
-                                     q.varying(3, i) + float(int(f.x + f.y) % 7) / 64.0f);
+            q.gl_FragColor[i] =
+                vec4(q.varying(0, i) * 0.5f + f.z * 0.5f, q.varying(1, i) + f.w * 0.25f,
+                     q.varying(2, i) * (q.gl_FrontFacing ? 1.0f : 0.5f),
+                     q.varying(3, i) + float(int(f.x + f.y) % 7) / 64.0f);
             if (discard && q.varying(0, i) > 0.8f) q.discard(i);
         }
     }
@@ -153,7 +153,7 @@ std::vector<Scene> scenes() {
 }
 
 class SimdBuilds : public ::testing::Test {
-protected:
+  protected:
     void TearDown() override { setSimdTarget(saved_); }
     SimdTarget saved_ = simdTarget();
 };
