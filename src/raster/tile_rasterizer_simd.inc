@@ -85,6 +85,20 @@ SGL_SIMD_INLINE U4 packChannels(const F4 (&ch)[4]) {
     return bitcast<uint32_t>(px);
 }
 
+// A quad's four 32-bit values from two rows of two (lanes 0, 1 at r0; 2, 3 at r1), and back.
+SGL_SIMD_INLINE U4 loadRows(const void* r0, const void* r1) {
+    uint32_t v[4];
+    std::memcpy(v, r0, 8);
+    std::memcpy(v + 2, r1, 8);
+    return U4::load(v);
+}
+SGL_SIMD_INLINE void storeRows(U4 x, void* r0, void* r1) {
+    uint32_t v[4];
+    x.store(v);
+    std::memcpy(r0, v, 8);
+    std::memcpy(r1, v + 2, 8);
+}
+
 // How each varying of a triangle is interpolated: v0 + w1 (v1 - v0) + w2 (v2 - v0) with
 // perspective (Smooth) or screen-space (NoPerspective) weights, or the provoking vertex's value.
 struct VaryingPlan {
@@ -149,31 +163,38 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
         directConstant = packChannels(ch);
     }
 
-    // Depth and colour writes of the lanes in `mask`; a whole, fully covered quad (`all`) as
-    // two 8-byte rows. `packed` holds each lane's RGBA8. Returns the lanes written.
-    auto writeQuad = [&](bool all, uint32_t mask, U4 keys, U4 packed, int qx, int qy, size_t row0,
-                         size_t row1) SGL_SIMD_INLINE_LAMBDA {
+    // Depth and colour writes of the lanes in `mask`. A quad inside `rect` (`block`: the tile
+    // this thread owns, within the framebuffer) is read, merged by lane and written back as two
+    // 8-byte rows without a branch per lane; lanes outside the mask keep their values, and
+    // pixels of the tile outside the scissor are written with what they hold. `stored` is the
+    // quad's depth when the depth test loaded it (`haveStored`). Returns the lanes written.
+    auto writeQuad = [&](bool block, uint32_t mask, U4 keys, U4 stored, bool haveStored,
+                         U4 packed, int qx, int qy, size_t row0, size_t row1)
+                         SGL_SIMD_INLINE_LAMBDA {
+        if (block) {
+            const auto lanes = (U4::splat(mask) & U4::of(1, 2, 4, 8)) != U4::splat(0);
+            uint32_t* const d0 = depthBuf + row0 + size_t(qx);
+            uint32_t* const d1 = depthBuf + row1 + size_t(qx);
+            if (ctx.depthWrite) {
+                if (!haveStored) stored = loadRows(d0, d1);
+                storeRows(select<uint32_t>(lanes, keys, stored), d0, d1);
+            }
+            uint8_t* const c0 = fb.color(qx, qy);
+            uint8_t* const c1 = fb.color(qx, qy + 1);
+            storeRows(select<uint32_t>(lanes, packed, loadRows(c0, c1)), c0, c1);
+            return popcount4(mask);
+        }
         if (ctx.depthWrite) {
             uint32_t k[4];
             keys.store(k);
-            if (all) {
-                std::memcpy(depthBuf + row0 + size_t(qx), k, 8);
-                std::memcpy(depthBuf + row1 + size_t(qx), k + 2, 8);
-            } else {
-                for (int i = 0; i < 4; ++i)
-                    if (mask & (1u << i))
-                        depthBuf[(i >> 1 ? row1 : row0) + size_t(qx + (i & 1))] = k[i];
-            }
+            for (int i = 0; i < 4; ++i)
+                if (mask & (1u << i))
+                    depthBuf[(i >> 1 ? row1 : row0) + size_t(qx + (i & 1))] = k[i];
         }
         uint32_t px[4];
         packed.store(px);
-        if (all) {
-            std::memcpy(fb.color(qx, qy), px, 8);
-            std::memcpy(fb.color(qx, qy + 1), px + 2, 8);
-        } else {
-            for (int i = 0; i < 4; ++i)
-                if (mask & (1u << i)) std::memcpy(fb.color(qx + (i & 1), qy + (i >> 1)), px + i, 4);
-        }
+        for (int i = 0; i < 4; ++i)
+            if (mask & (1u << i)) std::memcpy(fb.color(qx + (i & 1), qy + (i >> 1)), px + i, 4);
         return popcount4(mask);
     };
 
@@ -211,105 +232,137 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
         uint32_t rowMask = 0xf;
         if (qy < r.y0) rowMask &= 0b1100;
         if (qy + 1 > r.y1) rowMask &= 0b0011;
+        const bool rowInRect = qy >= rect.y0 && qy + 1 <= rect.y1;
         const size_t row0 = size_t(qy) * fbw, row1 = row0 + fbw;
         const F4 fragY = F4::splat(float(qy)) + laneY;
-        for (int qx = qx0; qx <= r.x1; qx += 2) {
-            const D4 e0 = D4::splat(qe[0]) + laneE[0];
-            const D4 e1 = D4::splat(qe[1]) + laneE[1];
-            const D4 e2 = D4::splat(qe[2]) + laneE[2];
-            for (int k = 0; k < 3; ++k) qe[k] += stepX[k];
-            uint32_t mask = movemask((e0 >= thr[0]) & (e1 >= thr[1]) & (e2 >= thr[2])) & rowMask;
-            if (!mask) continue;
-            if (qx < r.x0) mask &= 0b1010;
-            if (qx + 1 > r.x1) mask &= 0b0101;
-            if (!mask) continue;
-            // All four lanes inside the rectangle: the quad's pixels may be read and written
-            // as a block (no lane is outside the framebuffer or in another thread's tile).
-            const bool whole = rowMask == 0xf && qx >= r.x0 && qx + 1 <= r.x1;
+        // The row in runs of up to 32 quads: first the coverage of every quad of the run,
+        // without a branch per quad (on small triangles such branches are mispredicted about
+        // half the time), then the covered quads in order, found by bit scan. A quad's edge
+        // values are the run's start plus j steps: integers, so the same doubles as the sums.
+        for (int sx = qx0; sx <= r.x1; sx += 64) {
+            const int n = std::min(32, ((r.x1 - sx) >> 1) + 1);
+            const double start[3] = {qe[0], qe[1], qe[2]};
+            uint8_t masks[32];
+            uint32_t covered = 0;
+            for (int j = 0; j < n; ++j) {
+                const D4 e0 = D4::splat(qe[0]) + laneE[0];
+                const D4 e1 = D4::splat(qe[1]) + laneE[1];
+                const D4 e2 = D4::splat(qe[2]) + laneE[2];
+                for (int k = 0; k < 3; ++k) qe[k] += stepX[k];
+                const uint32_t m =
+                    movemask((e0 >= thr[0]) & (e1 >= thr[1]) & (e2 >= thr[2])) & rowMask;
+                masks[j] = uint8_t(m);
+                covered |= uint32_t(m != 0) << j;
+            }
+            // Lanes left of r.x0 (only in the first quad of the row) or right of r.x1 (only
+            // in the last).
+            if (sx < r.x0) {
+                masks[0] &= 0b1010;
+                if (!masks[0]) covered &= ~1u;
+            }
+            if (sx + 2 * (n - 1) + 1 > r.x1) {
+                masks[n - 1] &= 0b0101;
+                if (!masks[n - 1]) covered &= ~(1u << (n - 1));
+            }
+            while (covered) {
+                const int j = __builtin_ctz(covered);
+                covered &= covered - 1;
+                const int qx = sx + 2 * j;
+                uint32_t mask = masks[j];
+                const double dj = double(j);
+                const D4 e0 = D4::splat(start[0] + dj * stepX[0]) + laneE[0];
+                const D4 e1 = D4::splat(start[1] + dj * stepX[1]) + laneE[1];
+                const D4 e2 = D4::splat(start[2] + dj * stepX[2]) + laneE[2];
+                // All four pixels in this thread's tile: the quad may be read and written as a
+                // block (no pixel is outside the framebuffer or in another thread's tile).
+                const bool block = rowInRect && qx >= rect.x0 && qx + 1 <= rect.x1;
 
-            // Screen-space barycentrics and depth, then early depth rejection before the
-            // perspective weights, interpolation and shading (the same result: the test sees
-            // the same buffer either way). Depth is taken relative to vertex 0, so a plane of
-            // constant depth gives that depth exactly (the three weights need not sum to 1).
-            const D4 l1 = e1 * invArea2, l2 = e2 * invArea2;
-            const D4 depth = clamp01(z0 + l1 * dz1 + l2 * dz2 + depthOffset);
-            U4 keys = U4::splat(0), stored = U4::splat(0);
-            if (pretest) {
-                keys = depthKeys(fmt, depth);
-                if (whole) {
-                    stored = U4::of(depthBuf[row0 + size_t(qx)], depthBuf[row0 + size_t(qx) + 1],
-                                    depthBuf[row1 + size_t(qx)], depthBuf[row1 + size_t(qx) + 1]);
-                } else {
-                    uint32_t s[4] = {0, 0, 0, 0};
+                // Screen-space barycentrics and depth, then early depth rejection before the
+                // perspective weights, interpolation and shading (the same result: the test sees
+                // the same buffer either way). Depth is taken relative to vertex 0, so a plane of
+                // constant depth gives that depth exactly (the three weights need not sum to 1).
+                const D4 l1 = e1 * invArea2, l2 = e2 * invArea2;
+                const D4 depth = clamp01(z0 + l1 * dz1 + l2 * dz2 + depthOffset);
+                U4 keys = U4::splat(0), stored = U4::splat(0);
+                if (pretest) {
+                    keys = depthKeys(fmt, depth);
+                    if (block) {
+                        stored =
+                            loadRows(depthBuf + row0 + size_t(qx), depthBuf + row1 + size_t(qx));
+                    } else {
+                        uint32_t s[4] = {0, 0, 0, 0};
+                        for (int i = 0; i < 4; ++i)
+                            if (mask & (1u << i))
+                                s[i] = depthBuf[(i >> 1 ? row1 : row0) + size_t(qx + (i & 1))];
+                        stored = U4::load(s);
+                    }
+                    mask &= depthPass(depthFunc, keys, stored);
+                    if (!mask) continue;
+                }
+
+                // Perspective-correct weights w_k = l_k / w_clip,k / sum_j l_j / w_clip,j (only
+                // those of vertices 1 and 2 are used), gl_FragCoord.w = that sum.
+                // (Not needed without smooth varyings or gl_FragCoord: a constant colour.)
+                D4 q = D4::splat(0.0);
+                if (needQ) q = e0 * invArea2 * w0 + l1 * w1 + l2 * w2;
+                F4 p1 = F4::splat(0.0f), p2 = p1, s1 = p1, s2 = p1;
+                if (plan.persp) {
+                    p1 = convert<float>(l1 * w1 / q);
+                    p2 = convert<float>(l2 * w2 / q);
+                }
+                if (plan.linear) {
+                    s1 = convert<float>(l1);
+                    s2 = convert<float>(l2);
+                }
+                // The colour of a DirectColor program, computed here; then the same writes as
+                // after fragment() below.
+                if (direct) {
+                    U4 packed = directConstant;
+                    if (dc.count > 0) {
+                        F4 ch[4];
+                        for (int c = 0; c < 4; ++c)
+                            ch[c] = c < dc.count ? plan.value(dc.first + c, p1, p2, s1, s2)
+                                                 : F4::splat(dc.constant[c]);
+                        packed = packChannels(ch);
+                    }
+                    written +=
+                        writeQuad(block, mask, keys, stored, pretest, packed, qx, qy, row0, row1);
+                    continue;
+                }
+                plan.apply(p1, p2, s1, s2, quad);
+                // gl_FragCoord for programs that read it, and always for processQuad, which
+                // presets gl_FragDepth from its z.
+                if (ctx.readsFragCoord || !fast) {
+                    const F4 fragX = F4::splat(float(qx)) + laneX;
+                    const F4 fz = convert<float>(depth), fw = convert<float>(q);
                     for (int i = 0; i < 4; ++i)
-                        if (mask & (1u << i))
-                            s[i] = depthBuf[(i >> 1 ? row1 : row0) + size_t(qx + (i & 1))];
-                    stored = U4::load(s);
+                        quad.gl_FragCoord[i] = vec4(fragX[i], fragY[i], fz[i], fw[i]);
                 }
-                mask &= depthPass(depthFunc, keys, stored);
+                quad.x = qx;
+                quad.y = qy;
+                quad.mask = mask;
+
+                if (!fast) {
+                    double d[4];
+                    uint32_t k[4];
+                    for (int i = 0; i < 4; ++i) {
+                        d[i] = depth[i];
+                        k[i] = keys[i];
+                    }
+                    written += processQuad(ctx, quad, d, pretest ? k : nullptr);
+                    continue;
+                }
+                // gl_FragDepth is not preset: the fast path runs only for programs that do not
+                // write depth, and an output is never read.
+                ctx.program->fragment(quad);
+                mask &= quad.mask;  // a shader may only remove coverage
                 if (!mask) continue;
+                uint8_t px[16];
+                packUnorm8(quad.gl_FragColor, px);
+                const U4 packed = U4::load(reinterpret_cast<const uint32_t*>(px));
+                written +=
+                    writeQuad(block, mask, keys, stored, pretest, packed, qx, qy, row0, row1);
             }
-
-            // Perspective-correct weights w_k = l_k / w_clip,k / sum_j l_j / w_clip,j (only
-            // those of vertices 1 and 2 are used), gl_FragCoord.w = that sum.
-            // (Not needed without smooth varyings or gl_FragCoord: a constant colour.)
-            D4 q = D4::splat(0.0);
-            if (needQ) q = e0 * invArea2 * w0 + l1 * w1 + l2 * w2;
-            F4 p1 = F4::splat(0.0f), p2 = p1, s1 = p1, s2 = p1;
-            if (plan.persp) {
-                p1 = convert<float>(l1 * w1 / q);
-                p2 = convert<float>(l2 * w2 / q);
-            }
-            if (plan.linear) {
-                s1 = convert<float>(l1);
-                s2 = convert<float>(l2);
-            }
-            // The colour of a DirectColor program, computed here; then the same writes as
-            // after fragment() below.
-            if (direct) {
-                U4 packed = directConstant;
-                if (dc.count > 0) {
-                    F4 ch[4];
-                    for (int c = 0; c < 4; ++c)
-                        ch[c] = c < dc.count ? plan.value(dc.first + c, p1, p2, s1, s2)
-                                             : F4::splat(dc.constant[c]);
-                    packed = packChannels(ch);
-                }
-                written += writeQuad(whole && mask == 0xf, mask, keys, packed, qx, qy, row0, row1);
-                continue;
-            }
-            plan.apply(p1, p2, s1, s2, quad);
-            // gl_FragCoord for programs that read it, and always for processQuad, which
-            // presets gl_FragDepth from its z.
-            if (ctx.readsFragCoord || !fast) {
-                const F4 fragX = F4::splat(float(qx)) + laneX;
-                const F4 fz = convert<float>(depth), fw = convert<float>(q);
-                for (int i = 0; i < 4; ++i)
-                    quad.gl_FragCoord[i] = vec4(fragX[i], fragY[i], fz[i], fw[i]);
-            }
-            quad.x = qx;
-            quad.y = qy;
-            quad.mask = mask;
-
-            if (!fast) {
-                double d[4];
-                uint32_t k[4];
-                for (int i = 0; i < 4; ++i) {
-                    d[i] = depth[i];
-                    k[i] = keys[i];
-                }
-                written += processQuad(ctx, quad, d, pretest ? k : nullptr);
-                continue;
-            }
-            // gl_FragDepth is not preset: the fast path runs only for programs that do not
-            // write depth, and an output is never read.
-            ctx.program->fragment(quad);
-            mask &= quad.mask;  // a shader may only remove coverage
-            if (!mask) continue;
-            uint8_t px[16];
-            packUnorm8(quad.gl_FragColor, px);
-            const U4 packed = U4::load(reinterpret_cast<const uint32_t*>(px));
-            written += writeQuad(whole && mask == 0xf, mask, keys, packed, qx, qy, row0, row1);
         }
     }
     return written;
