@@ -19,8 +19,9 @@ namespace {
 
 constexpr uint32_t InvalidSlot = std::numeric_limits<uint32_t>::max();
 /// Assembled primitives set up before the bins are rasterized and the batch memory reused:
-/// 8K triangle setups (~200 bytes each) stay in a core's L2 until the tiles read them
-/// (measured ~4% faster than 32K on the 75K-triangle bunny).
+/// 8K triangle setups (152 bytes each) stay in a core's L2 until the tiles read them. On the
+/// 75K-triangle bunny at 1080p, 8K took 21.4 ms a frame against 23.9 ms for 32K on a quiet
+/// machine; while other tenants loaded it, 64K (fewer passes over the tiles) was ~10% faster.
 constexpr size_t BatchPrimitives = 1 << 13;
 /// Assembled primitives per front-end work item: 8 per batch, enough to balance 2-8 threads.
 constexpr size_t ChunkPrimitives = 1 << 10;
@@ -442,7 +443,7 @@ void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats) {
                     for (const float* v : t2.vertex)
                         __builtin_prefetch(v + ShadedVertices::VaryingOffset);
                 }
-                // The setup record of the one after that (about 200 bytes).
+                // The setup record of the one after that (152 bytes).
                 if (ic + 3 < cmds.size() && commandKind(cmds[ic + 3]) == CommandKind::Triangle) {
                     const char* t3 =
                         reinterpret_cast<const char*>(&k.triangles[commandIndex(cmds[ic + 3])]);

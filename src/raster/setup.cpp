@@ -79,6 +79,10 @@ bool edgeIncludesCentres(int64_t dx, int64_t dy) {
     return dy < 0 || (dy == 0 && dx > 0);
 }
 
+// Snapped coordinates are below 2 * GuardBandPixels * SubPixelScale in magnitude (snappable),
+// so edge coefficients, their differences, fit TriangleSetup's 32-bit a and b.
+static_assert(2.0 * (2.0 * GuardBandPixels * double(SubPixelScale)) < 2147483648.0);
+
 bool setupTriangle(const WindowVertex (&w)[3], const float* const (&vertex)[3],
                    const float* provoking, const PixelRect& clip, TriangleSetup& t, bool& ccw) {
     for (const WindowVertex& v : w)
@@ -113,12 +117,12 @@ bool setupTriangle(const WindowVertex (&w)[3], const float* const (&vertex)[3],
     }
     for (int i = 0; i < 3; ++i) {
         const int j = (i + 1) % 3, k = (i + 2) % 3;  // edge i runs j -> k
-        t.a[i] = y[j] - y[k];
-        t.b[i] = x[k] - x[j];
-        t.c[i] = -(t.a[i] * x[j] + t.b[i] * y[j]);
+        const int64_t a = y[j] - y[k], b = x[k] - x[j];
+        t.a[i] = int32_t(a);
+        t.b[i] = int32_t(b);
+        t.c[i] = -(a * x[j] + b * y[j]);
         t.bias[i] = edgeIncludesCentres(x[k] - x[j], y[k] - y[j]) ? 0 : -1;
     }
-    t.area2 = area2;
     t.invArea2 = 1.0 / double(area2);
     t.provoking = provoking;
     t.depthOffset = 0.0;

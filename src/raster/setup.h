@@ -40,18 +40,21 @@ inline PixelRect intersect(const PixelRect& a, const PixelRect& b) {
 /// Edge i is opposite vertex i: E_i(P) = a[i] * Px + b[i] * Py + c[i], with P in sub-pixel
 /// units (limits.h); E_i > 0 inside, and E_i == 0 counts as inside only on an edge the fill
 /// rule includes (bias[i] == 0; otherwise bias[i] == -1 so the test is E_i + bias_i >= 0).
+/// Snapped coordinates fit in 24 bits, so a and b (their differences) fit in 32 and c in 49.
+/// 152 bytes on a 64-bit target: the front end writes one per primitive and every tile it
+/// touches reads it.
 struct TriangleSetup {
-    int64_t a[3], b[3], c[3];
-    int64_t bias[3];
-    int64_t area2;          ///< twice the signed area, sub-pixel units squared; > 0
-    double invArea2;        ///< 1 / area2: E_i * invArea2 is barycentric lambda_i
+    int32_t a[3], b[3];
+    int64_t c[3];
+    double invArea2;        ///< 1 / twice the area (sub-pixel units^2): E_i * invArea2 = lambda_i
     PixelRect bounds;       ///< pixels whose centres may be covered, within the clip rect
     double z[3];            ///< window depth per vertex
     double depthOffset;     ///< glPolygonOffset's o, added to every fragment's depth
     float invW[3];          ///< 1 / clip w per vertex
+    int8_t bias[3];
+    bool frontFacing;
     const float* vertex[3]; ///< vertex records (varyings at ShadedVertices::VaryingOffset)
     const float* provoking; ///< supplies flat varyings
-    bool frontFacing;
 };
 
 /// A line segment ready for rasterization (GL 4.6 §14.5).
