@@ -23,6 +23,9 @@ constexpr uint32_t InvalidSlot = std::numeric_limits<uint32_t>::max();
 /// 75K-triangle bunny at 1080p, 8K took 21.4 ms a frame against 23.9 ms for 32K on a quiet
 /// machine; while other tenants loaded it, 64K (fewer passes over the tiles) was ~10% faster.
 constexpr size_t BatchPrimitives = 1 << 13;
+/// How far ahead of its setup a primitive's vertex records are requested (a few hundred
+/// nanoseconds of setup work: about one miss to memory).
+constexpr size_t PostAhead = 8;
 /// Assembled primitives per front-end work item: 8 per batch, enough to balance 2-8 threads.
 constexpr size_t ChunkPrimitives = 1 << 10;
 
@@ -192,7 +195,16 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
             k.stats = DrawStats{};
             const size_t first = b.deferAll ? begin : begin + size_t(c) * ChunkPrimitives;
             const size_t last = b.deferAll ? end : std::min(end, first + ChunkPrimitives);
-            for (size_t i = first; i < last; ++i) setupPrimitive(primitives_[i], nv, vertexEdgeFlags, b, k);
+            for (size_t i = first; i < last; ++i) {
+                // The vertex records of the primitive PostAhead places on: a mesh's indices
+                // jump about, and their misses would otherwise stall each primitive's setup.
+                if (i + PostAhead < last) {
+                    const AssembledPrimitive& ahead = primitives_[i + PostAhead];
+                    for (int j = 0; j < nv; ++j)
+                        if (ahead.v[j] < slots) __builtin_prefetch(&post_[ahead.v[j]]);
+                }
+                setupPrimitive(primitives_[i], nv, vertexEdgeFlags, b, k);
+            }
             k.binner.resize(fb.width(), fb.height());
             binChunk(k, b.deferAll);
         });
