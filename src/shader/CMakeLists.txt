@@ -1,3 +1,6 @@
 add_library(softgl_shader STATIC shader.cpp builtin_programs.cpp texture.cpp)
 target_link_libraries(softgl_shader PUBLIC softgl_math softgl_util)
 set_target_properties(softgl_shader PROPERTIES SOFTGL_HOT ON)
+if(SOFTGL_BUILD_TESTS)
+  softgl_add_test(softgl_shader_test SOURCES builtin_programs_test.cpp LIBS softgl_shader)
+endif()

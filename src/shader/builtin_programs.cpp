@@ -117,6 +117,25 @@ V3 safeNormalize4(const V3& v) {
             simd_native::select<float>(ok, v.z / l, F4::splat(1.0f))};
 }
 
+// x^n for a whole exponent n <= MaxWholeExponent: binary powering in double, rounded once to
+// float. Each double product adds at most 2^-53 relative error and a squaring doubles the
+// error it squares, so the double result is within about n * 2^-53 (below 2^-42) of x^n, far
+// inside float's half ulp (2^-24): the float is the correctly rounded x^n except for values
+// that close to a rounding boundary. (glibc's powf, within 0.82 ulp, can be one ulp off.) About
+// a tenth of the cost of four powf calls; shininess is usually whole (the seeds use 32-100).
+constexpr uint32_t MaxWholeExponent = 1024;
+F4 powWhole(F4 x, uint32_t n) {
+    using D4 = simd_native::D4;
+    D4 base = simd_native::convert<double>(x), r = D4::splat(1.0);
+    for (;;) {
+        if (n & 1) r = r * base;
+        n >>= 1;
+        if (!n) break;
+        base = base * base;
+    }
+    return simd_native::convert<float>(r);
+}
+
 }  // namespace
 
 void BlinnPhongProgram::fragment(FragmentQuad& quad) const {
@@ -136,10 +155,16 @@ void BlinnPhongProgram::fragment(FragmentQuad& quad) const {
     const V3 v = safeNormalize4({zero - pEye.x, zero - pEye.y, zero - pEye.z});  // eye at origin
     const V3 h = safeNormalize4({l.x + v.x, l.y + v.y, l.z + v.z});
     const F4 nh = max(zero, dot3(n, h));
-    float spec[4];
-    for (int i = 0; i < 4; ++i)
-        spec[i] = nl[i] > 0.0f ? light.intensity * std::pow(nh[i], shininess) / r2[i] : 0.0f;
-    const F4 sp = F4::load(spec);
+    F4 lobe;
+    if (shininess >= 0.0f && shininess <= float(MaxWholeExponent) &&
+        shininess == std::floor(shininess)) {
+        lobe = powWhole(nh, uint32_t(shininess));
+    } else {
+        float p[4];
+        for (int i = 0; i < 4; ++i) p[i] = std::pow(nh[i], shininess);
+        lobe = F4::load(p);
+    }
+    const F4 sp = simd_native::select<float>(nl > zero, intensity * lobe / r2, zero);
     const F4 cr = F4::splat(ka.x) + F4::splat(kd.x) * diffuse + F4::splat(ks.x) * sp;
     const F4 cg = F4::splat(ka.y) + F4::splat(kd.y) * diffuse + F4::splat(ks.y) * sp;
     const F4 cb = F4::splat(ka.z) + F4::splat(kd.z) * diffuse + F4::splat(ks.z) * sp;

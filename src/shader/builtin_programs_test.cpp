@@ -1,0 +1,127 @@
+// SPDX-License-Identifier: MIT
+// BlinnPhongProgram's four-lane fragment stage against the formula evaluated one fragment at a
+// time in float, with the same operations in the same order. The specular lobe is the one
+// place they may differ: for a whole shininess the shader raises to the power exactly (binary
+// powering in double, rounded once), so the reference uses the correctly rounded double pow;
+// otherwise both use std::pow(float, float).
+#include "shader/builtin_programs.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+
+namespace sgl {
+namespace {
+
+struct Lane {
+    float p[3], n[3];
+};
+
+float dot3(const float* a, const float* b) {
+    return 0.0f + a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+void safeNormalize(const float* v, float* out) {
+    const float l = std::sqrt(dot3(v, v));
+    if (l > 0.0f) {
+        for (int k = 0; k < 3; ++k) out[k] = v[k] / l;
+    } else {
+        out[0] = out[1] = 0.0f;
+        out[2] = 1.0f;
+    }
+}
+
+vec3 reference(const BlinnPhongProgram& prog, const Lane& f, bool exactLobe) {
+    float n[3], d[3], l[3], v[3], h[3], lv[3], mp[3];
+    safeNormalize(f.n, n);
+    const float lp[3] = {prog.light.positionEye.x, prog.light.positionEye.y,
+                         prog.light.positionEye.z};
+    for (int k = 0; k < 3; ++k) d[k] = lp[k] - f.p[k];
+    const float r2 = std::max(dot3(d, d), 1e-12f);
+    const float r = std::sqrt(r2);
+    for (int k = 0; k < 3; ++k) l[k] = d[k] / r;
+    const float nl = dot3(n, l);
+    const float diffuse = prog.light.intensity * std::max(0.0f, nl) / r2;
+    for (int k = 0; k < 3; ++k) mp[k] = 0.0f - f.p[k];
+    safeNormalize(mp, v);
+    for (int k = 0; k < 3; ++k) lv[k] = l[k] + v[k];
+    safeNormalize(lv, h);
+    const float nh = std::max(0.0f, dot3(n, h));
+    const float lobe = exactLobe ? float(std::pow(double(nh), double(prog.shininess)))
+                                 : std::pow(nh, prog.shininess);
+    const float spec = nl > 0.0f ? prog.light.intensity * lobe / r2 : 0.0f;
+    return {prog.ka.x + prog.kd.x * diffuse + prog.ks.x * spec,
+            prog.ka.y + prog.kd.y * diffuse + prog.ks.y * spec,
+            prog.ka.z + prog.kd.z * diffuse + prog.ks.z * spec};
+}
+
+// Random quads of eye positions in front of the eye and normals facing about anywhere, many
+// with the light near the mirror direction so that N.H is close to 1 and the lobe matters.
+int countMismatches(float shininess, bool exactLobe, int quads, int* lobeLit) {
+    BlinnPhongProgram prog;
+    prog.shininess = shininess;
+    prog.light.positionEye = vec3(1.5f, 2.0f, 0.5f);
+    prog.light.intensity = 11.0f;
+    prog.ks = vec3(0.5f, 0.45f, 0.4f);
+    std::mt19937 rng(1234);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    int mismatches = 0;
+    *lobeLit = 0;
+    for (int q = 0; q < quads; ++q) {
+        FragmentQuad quad;
+        Lane lanes[4];
+        for (int i = 0; i < 4; ++i) {
+            Lane& f = lanes[i];
+            f.p[0] = u(rng);
+            f.p[1] = u(rng);
+            f.p[2] = -3.0f + u(rng);
+            // Half the lanes get a normal close to the halfway vector (a bright highlight).
+            float h[3] = {prog.light.positionEye.x - f.p[0], prog.light.positionEye.y - f.p[1],
+                          prog.light.positionEye.z - f.p[2]};
+            const float hl = std::sqrt(dot3(h, h)), pl = std::sqrt(dot3(f.p, f.p));
+            for (int k = 0; k < 3; ++k) h[k] = h[k] / hl - f.p[k] / pl;
+            const bool highlight = (q + i) % 2 == 0;
+            for (int k = 0; k < 3; ++k) f.n[k] = highlight ? h[k] + 0.05f * u(rng) : u(rng);
+            for (int k = 0; k < 3; ++k) {
+                quad.varyings[k][i] = f.p[k];
+                quad.varyings[3 + k][i] = f.n[k];
+            }
+        }
+        quad.mask = 0xf;
+        prog.fragment(quad);
+        for (int i = 0; i < 4; ++i) {
+            const vec3 want = reference(prog, lanes[i], exactLobe);
+            const vec4 got = quad.gl_FragColor[i];
+            if (std::memcmp(&got, &want, sizeof want) != 0 || got.w != 1.0f) ++mismatches;
+            if (got.x > 0.9f) ++*lobeLit;
+        }
+    }
+    return mismatches;
+}
+
+TEST(BlinnPhong, WholeShininessGivesTheCorrectlyRoundedPower) {
+    for (float s : {1.0f, 2.0f, 32.0f, 60.0f, 100.0f, 1000.0f}) {
+        int lit = 0;
+        EXPECT_EQ(countMismatches(s, /*exactLobe=*/true, 4000, &lit), 0) << "shininess " << s;
+        EXPECT_GT(lit, 100) << "shininess " << s << ": the highlight was too rarely bright";
+    }
+}
+
+TEST(BlinnPhong, OtherShininessUsesPowf) {
+    for (float s : {0.5f, 32.5f, 1500.0f}) {
+        int lit = 0;
+        EXPECT_EQ(countMismatches(s, /*exactLobe=*/false, 4000, &lit), 0) << "shininess " << s;
+    }
+}
+
+TEST(BlinnPhong, ZeroShininessIsOneAsPow) {
+    // pow(x, 0) is 1 even for x == 0 (a normal facing away from H), so the lobe is ks * I / r^2
+    // wherever N.L > 0.
+    int lit = 0;
+    EXPECT_EQ(countMismatches(0.0f, /*exactLobe=*/true, 1000, &lit), 0);
+}
+
+}  // namespace
+}  // namespace sgl
