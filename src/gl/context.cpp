@@ -733,8 +733,19 @@ bool Context::dedupeVertices(const std::vector<ImmediateVertex>& v, size_t count
     dedupeTable_.assign(cap, UINT32_MAX);
     uniqueVertices_.clear();
     dedupeIndices_.resize(count);
+    // The hashes first (independent, so they overlap), then the probes. The table is larger
+    // than the caches for a big mesh and its slots are random: each vertex's slot is requested
+    // Ahead vertices early, and the record it holds half that early.
+    dedupeHashes_.resize(count);
+    for (size_t i = 0; i < count; ++i) dedupeHashes_[i] = hashRecord(v[i]) & (cap - 1);
+    constexpr size_t Ahead = 16;
     for (size_t i = 0; i < count; ++i) {
-        size_t at = size_t(hashRecord(v[i])) & (cap - 1);
+        if (i + Ahead < count) __builtin_prefetch(&dedupeTable_[dedupeHashes_[i + Ahead]]);
+        if (i + Ahead / 2 < count) {
+            const uint32_t u = dedupeTable_[dedupeHashes_[i + Ahead / 2]];
+            if (u != UINT32_MAX) __builtin_prefetch(&uniqueVertices_[u]);
+        }
+        size_t at = dedupeHashes_[i];
         for (;;) {
             const uint32_t u = dedupeTable_[at];
             if (u == UINT32_MAX) {

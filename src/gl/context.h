@@ -254,6 +254,7 @@ class Context {
     bool dedupeVertices(const std::vector<ImmediateVertex>& v, size_t count);
     std::vector<ImmediateVertex> uniqueVertices_;
     std::vector<uint32_t> dedupeIndices_, dedupeTable_;
+    std::vector<uint64_t> dedupeHashes_;
     /// Fills `attribs` from the enabled client arrays; false when nothing can be drawn (no
     /// vertex array, unless !requireVertex, or a mapped source buffer). `vertexCount` bounds
     /// the indices the draw may use; buffer-backed arrays lower it to what their store holds.
