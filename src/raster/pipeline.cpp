@@ -17,7 +17,7 @@ namespace sgl {
 
 namespace {
 
-constexpr uint32_t InvalidSlot = std::numeric_limits<uint32_t>::max();
+constexpr uint32_t InvalidSlot = OutOfRangeSlot;
 /// Assembled primitives set up before the bins are rasterized and the batch memory reused:
 /// 8K triangle setups (152 bytes each) stay in a core's L2 until the tiles read them. On the
 /// 75K-triangle bunny at 1080p, 8K took 21.4 ms a frame against 23.9 ms for 32K on a quiet
@@ -28,24 +28,6 @@ constexpr size_t BatchPrimitives = 1 << 13;
 constexpr size_t PostAhead = 8;
 /// Assembled primitives per front-end work item: 8 per batch, enough to balance 2-8 threads.
 constexpr size_t ChunkPrimitives = 1 << 10;
-
-uint32_t readIndex(IndexType t, const void* p, size_t i) {
-    switch (t) {
-        case IndexType::UInt8: return static_cast<const uint8_t*>(p)[i];
-        case IndexType::UInt16: {
-            uint16_t v;
-            std::memcpy(&v, static_cast<const uint8_t*>(p) + 2 * i, 2);
-            return v;
-        }
-        case IndexType::UInt32: {
-            uint32_t v;
-            std::memcpy(&v, static_cast<const uint8_t*>(p) + 4 * i, 4);
-            return v;
-        }
-        case IndexType::None: return uint32_t(i);
-    }
-    return 0;
-}
 
 }  // namespace
 
@@ -120,18 +102,10 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
         elements_.resize(valid);
         for (uint32_t i = 0; i < valid; ++i) elements_[i] = i;
     } else {
-        elements_.resize(call.count);
-        std::vector<uint32_t>& used = used_;
-        used.clear();
-        used.reserve(call.count);
-        for (uint32_t i = 0; i < call.count; ++i) {
-            const uint32_t index = readIndex(call.indexType, call.indices, size_t(call.first) + i);
-            elements_[i] = index < attribs.vertexCount ? uint32_t(used.size()) : InvalidSlot;
-            if (index < attribs.vertexCount) used.push_back(index);
-        }
-        unwritten = shadeIndexedVertices(program, attribs, used, layout.count, shaded_, pool);
-        for (uint32_t& e : elements_)
-            if (e != InvalidSlot) e = used[e];
+        // One pass over the indices gives each element its slot (OutOfRangeSlot past the
+        // arrays); then the unique vertices are shaded in parallel.
+        unwritten = shadeIndexStream(program, attribs, call.indexType, call.indices, call.first,
+                                     call.count, layout.count, elements_, shaded_, pool);
     }
 
     // Primitive assembly: invalid slots are mapped to a vertex past the end and dropped below.

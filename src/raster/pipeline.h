@@ -93,7 +93,6 @@ private:
     ShadedVertices shaded_;
     std::vector<PostVertex> post_;  ///< per shaded slot
     std::vector<uint32_t> elements_;
-    std::vector<uint32_t> used_;  ///< the in-range indices of an indexed draw
     std::vector<AssembledPrimitive> primitives_;
     std::vector<std::unique_ptr<Chunk>> chunks_;
 };

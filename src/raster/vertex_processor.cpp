@@ -5,6 +5,7 @@
 #include <atomic>
 #include <bit>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <unordered_map>
 
@@ -95,54 +96,117 @@ uint32_t shadeVertexRange(const Program& program, const VertexAttribs& in, uint3
     return bad;
 }
 
-uint32_t shadeIndexedVertices(const Program& program, const VertexAttribs& in,
-                              std::vector<uint32_t>& indices, int varyingCount,
-                              ShadedVertices& out, ThreadPool& pool) {
+namespace {
+
+/// Index i of an index array of type T (possibly unaligned).
+template <typename T>
+uint32_t indexAt(const void* p, size_t i) {
+    T v;
+    std::memcpy(&v, static_cast<const uint8_t*>(p) + i * sizeof(T), sizeof(T));
+    return uint32_t(v);
+}
+
+/// Gives each in-range index of the stream a slot in order of first use: slots[i] is the slot
+/// of element i, or OutOfRangeSlot. `find(index)` returns the slot cell of an index.
+template <typename T, typename Find>
+void assignSlots(const void* indices, size_t first, uint32_t count, uint32_t vertexCount,
+                 std::vector<uint32_t>& slots, std::vector<uint32_t>& vertexOfSlot, Find find) {
+    constexpr uint32_t Unset = OutOfRangeSlot;
+    for (uint32_t i = 0; i < count; ++i) {
+        const uint32_t index = indexAt<T>(indices, first + i);
+        if (index >= vertexCount) {
+            slots[i] = OutOfRangeSlot;
+            continue;
+        }
+        uint32_t& slot = find(index);
+        if (slot == Unset) {
+            slot = uint32_t(vertexOfSlot.size());
+            vertexOfSlot.push_back(index);
+        }
+        slots[i] = slot;
+    }
+}
+
+template <typename T>
+void assignSlots(const void* indices, size_t first, uint32_t count, uint32_t vertexCount,
+                 std::vector<uint32_t>& slots, ShadedVertices& out) {
+    // A dense table over the index range when it is compact (the usual case: the whole vertex
+    // array, or a part of it found by a first pass), a hash map otherwise, so sparse indices
+    // into a large array cost memory proportional to the draw.
+    const uint64_t limit = 4 * uint64_t(count) + 1024;
+    uint32_t lo = 0, hi = vertexCount ? vertexCount - 1 : 0;
+    if (vertexCount > limit) {
+        lo = std::numeric_limits<uint32_t>::max();
+        hi = 0;
+        for (uint32_t i = 0; i < count; ++i) {
+            const uint32_t index = indexAt<T>(indices, first + i);
+            if (index >= vertexCount) continue;
+            lo = std::min(lo, index);
+            hi = std::max(hi, index);
+        }
+        if (lo > hi) lo = hi = 0;  // no index in range
+    }
+    out.vertexOfSlot.clear();
+    if (uint64_t(hi) - lo + 1 <= limit) {
+        std::vector<uint32_t>& table = out.slotTable;
+        table.assign(size_t(hi - lo) + 1, OutOfRangeSlot);
+        uint32_t* const t = table.data() - lo;
+        assignSlots<T>(indices, first, count, vertexCount, slots, out.vertexOfSlot,
+                       [t](uint32_t index) -> uint32_t& { return t[index]; });
+    } else {
+        std::unordered_map<uint32_t, uint32_t> map;
+        assignSlots<T>(indices, first, count, vertexCount, slots, out.vertexOfSlot,
+                       [&map](uint32_t index) -> uint32_t& {
+                           return map.try_emplace(index, OutOfRangeSlot).first->second;
+                       });
+    }
+}
+
+}  // namespace
+
+uint32_t shadeIndexStream(const Program& program, const VertexAttribs& in, IndexType type,
+                          const void* indices, size_t first, uint32_t count, int varyingCount,
+                          std::vector<uint32_t>& slots, ShadedVertices& out, ThreadPool& pool) {
     out.stride = ShadedVertices::VaryingOffset + varyingCount;
     out.data.clear();
     out.valid.clear();
     out.edge.clear();
-    if (indices.empty()) return 0;
-    uint32_t lo = std::numeric_limits<uint32_t>::max(), hi = 0;
-    for (uint32_t i : indices) {
-        lo = std::min(lo, i);
-        hi = std::max(hi, i);
-    }
-    // Pass 1 (sequential): give each unique index a slot in order of first use and rewrite
-    // the indices to slots. A dense table when the index range is compact (the usual case),
-    // a hash map otherwise, so sparse indices cost memory proportional to the draw.
-    const uint64_t range = uint64_t(hi) - lo + 1;
-    const bool dense = range <= 4 * uint64_t(indices.size()) + 1024;
-    constexpr uint32_t Unset = std::numeric_limits<uint32_t>::max();
-    std::vector<uint32_t>& table = out.slotTable;
-    std::unordered_map<uint32_t, uint32_t> map;
-    if (dense) table.assign(size_t(range), Unset);
-    std::vector<uint32_t>& vertexOfSlot = out.vertexOfSlot;
-    vertexOfSlot.clear();
-    for (uint32_t& index : indices) {
-        uint32_t* slot;
-        if (dense) {
-            slot = &table[index - lo];
-        } else {
-            auto [it, inserted] = map.try_emplace(index, Unset);
-            slot = &it->second;
-        }
-        if (*slot == Unset) {
-            *slot = uint32_t(vertexOfSlot.size());
-            vertexOfSlot.push_back(index);
-        }
-        index = *slot;
+    slots.resize(count);
+    // Pass 1 (sequential, one read of the indices): slots in order of first use.
+    switch (type) {
+        case IndexType::UInt8:
+            assignSlots<uint8_t>(indices, first, count, in.vertexCount, slots, out);
+            break;
+        case IndexType::UInt16:
+            assignSlots<uint16_t>(indices, first, count, in.vertexCount, slots, out);
+            break;
+        case IndexType::UInt32:
+        case IndexType::None:
+            assignSlots<uint32_t>(indices, first, count, in.vertexCount, slots, out);
+            break;
     }
     // Pass 2 (parallel): shade the unique vertices.
-    const uint32_t slots = uint32_t(vertexOfSlot.size());
-    out.data.resize(size_t(slots) * size_t(out.stride));
-    out.valid.assign(slots, 0);
-    const uint32_t bad = shadeSlots(program, in, slots, varyingCount, out, pool,
+    const std::vector<uint32_t>& vertexOfSlot = out.vertexOfSlot;
+    const uint32_t n = uint32_t(vertexOfSlot.size());
+    out.data.resize(size_t(n) * size_t(out.stride));
+    out.valid.assign(n, 0);
+    const uint32_t bad = shadeSlots(program, in, n, varyingCount, out, pool,
                                     [&](uint32_t slot) { return vertexOfSlot[slot]; });
     if (hasEdgeFlags(in)) {
-        out.edge.resize(slots);
-        for (uint32_t s = 0; s < slots; ++s) out.edge[s] = edgeFlagOf(in, vertexOfSlot[s]);
+        out.edge.resize(n);
+        for (uint32_t s = 0; s < n; ++s) out.edge[s] = edgeFlagOf(in, vertexOfSlot[s]);
     }
+    return bad;
+}
+
+uint32_t shadeIndexedVertices(const Program& program, const VertexAttribs& in,
+                              std::vector<uint32_t>& indices, int varyingCount,
+                              ShadedVertices& out, ThreadPool& pool) {
+    std::vector<uint32_t> slots;
+    const uint32_t bad =
+        shadeIndexStream(program, in, IndexType::UInt32, indices.data(), 0,
+                         uint32_t(indices.size()), varyingCount, slots, out, pool);
+    indices = std::move(slots);
     return bad;
 }
 

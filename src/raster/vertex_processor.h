@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "raster/state.h"
 #include "shader/shader.h"
 #include "util/thread_pool.h"
 
@@ -36,6 +37,16 @@ struct ShadedVertices {
 uint32_t shadeVertexRange(const Program& program, const VertexAttribs& in, uint32_t first,
                           uint32_t count, int varyingCount, ShadedVertices& out,
                           ThreadPool& pool);
+
+/// The slot shadeIndexStream gives an element whose index is not below VertexAttribs::vertexCount.
+constexpr uint32_t OutOfRangeSlot = 0xffffffffu;
+
+/// Shades the vertices named by elements [first, first + count) of the index array `indices`
+/// of `type` (None reads 32-bit indices), each unique vertex once, in slots numbered in order
+/// of first use; slots[i] is element i's slot, or OutOfRangeSlot when its index is out of range.
+uint32_t shadeIndexStream(const Program& program, const VertexAttribs& in, IndexType type,
+                          const void* indices, size_t first, uint32_t count, int varyingCount,
+                          std::vector<uint32_t>& slots, ShadedVertices& out, ThreadPool& pool);
 
 /// Shades the vertices named by `indices` (already bounds-checked, each < vertexCount) and
 /// rewrites each index to its slot in `out`. Each unique vertex is shaded once per call.
