@@ -115,6 +115,8 @@ bool setupTriangle(const WindowVertex (&w)[3], const float* const (&vertex)[3],
         t.invW[i] = w[order[i]].invW;
         t.vertex[i] = vertex[order[i]];
     }
+    // Unrolled, so that j and k are constants (a loop computes the two remainders per edge).
+#pragma GCC unroll 3
     for (int i = 0; i < 3; ++i) {
         const int j = (i + 1) % 3, k = (i + 2) % 3;  // edge i runs j -> k
         const int64_t a = y[j] - y[k], b = x[k] - x[j];
