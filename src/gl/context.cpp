@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 
 #include "gl/attrib_stack.h"
 #include "gl/enums.h"
@@ -713,11 +714,17 @@ namespace {
 static_assert(sizeof(ImmediateVertex) == 16 * sizeof(float));
 
 uint64_t hashRecord(const ImmediateVertex& v) {
-    uint32_t w[sizeof(ImmediateVertex) / 4];
+    // Two independent chains over the record's eight 64-bit words, so the multiplies overlap
+    // (collisions only cost a comparison: equal records are found by memcmp).
+    uint64_t w[sizeof(ImmediateVertex) / 8];
     std::memcpy(w, &v, sizeof w);
-    uint64_t h = 0x9e3779b97f4a7c15ull;
-    for (uint32_t x : w) h = (h ^ x) * 0xff51afd7ed558ccdull;
-    return h ^ (h >> 32);
+    uint64_t h0 = 0x9e3779b97f4a7c15ull, h1 = 0xc2b2ae3d27d4eb4full;
+    for (size_t i = 0; i < std::size(w); i += 2) {
+        h0 = (h0 ^ w[i]) * 0xff51afd7ed558ccdull;
+        h1 = (h1 ^ w[i + 1]) * 0xc4ceb9fe1a85ec53ull;
+    }
+    const uint64_t h = h0 ^ (h1 * 0x9e3779b97f4a7c15ull);
+    return h ^ (h >> 29);
 }
 
 }  // namespace
