@@ -3,7 +3,7 @@
 // happens. The mesh is the generated geodesic sphere of bench_scene.h split 64 x 64 per face
 // (81,920 triangles, 40,962 vertices: no asset needed), in the camera and light.
 // How each stage is isolated:
-//   Transform  shadeIndexedVertices (raster/vertex_processor.h) directly: GouraudLambert.
+//   Transform  shadeIndexStream (raster/vertex_processor.h) directly: GouraudLambert.
 //   Clip       clipTriangle (raster/clipper.h) directly, on the triangles of the sphere that
 //              cross the near plane when it is moved to enclose the eye (counter `clipped`).
 //   Setup      WindowTransform::apply + setupTriangle (raster/setup.h) directly.
@@ -91,8 +91,8 @@ struct FrontEnd {
 
     FrontEnd(const Program& prog, int w, int h) : clip{0, 0, w - 1, h - 1} {
         const BenchMesh& m = sphere();
-        slots.assign(m.triangles, m.triangles + 3 * size_t(m.triangle_count));
-        shadeIndexedVertices(prog, attribsOf(m), slots, prog.layout().count, shaded, singleThread());
+        shadeIndexStream(prog, attribsOf(m), IndexType::UInt32, m.triangles, 0,
+                         3 * m.triangle_count, prog.layout().count, slots, shaded, singleThread());
         const WindowTransform wt = WindowTransform::from({0, 0, w, h}, ClipDepth::NegativeOneToOne);
         for (size_t t = 0; t < slots.size(); t += 3) {
             const float* const v[3] = {shaded.at(slots[t]), shaded.at(slots[t + 1]),
@@ -111,12 +111,11 @@ void BM_Transform(benchmark::State& st) {
     prog.xf = transformsFor(640, 480);
     setLight(prog);
     const VertexAttribs va = attribsOf(m);
-    const std::vector<uint32_t> indices(m.triangles, m.triangles + 3 * size_t(m.triangle_count));
-    std::vector<uint32_t> work;
+    std::vector<uint32_t> slots;
     ShadedVertices out;
     for (auto _ : st) {
-        work = indices;  // rewritten to slots by the call (a copy: ~1% of the time)
-        shadeIndexedVertices(prog, va, work, prog.layout().count, out, singleThread());
+        shadeIndexStream(prog, va, IndexType::UInt32, m.triangles, 0, 3 * m.triangle_count,
+                         prog.layout().count, slots, out, singleThread());
         benchmark::DoNotOptimize(out.data.data());
     }
     st.counters["vertices/s"] = benchmark::Counter(double(m.vertex_count) * double(st.iterations()),
@@ -130,9 +129,10 @@ void BM_Clip(benchmark::State& st) {
     ConstantColorProgram prog;
     prog.xf = transformsFor(w, h, -0.5f);
     const BenchMesh& m = sphere();
-    std::vector<uint32_t> slots(m.triangles, m.triangles + 3 * size_t(m.triangle_count));
+    std::vector<uint32_t> slots;
     ShadedVertices shaded;
-    shadeIndexedVertices(prog, attribsOf(m), slots, 0, shaded, singleThread());
+    shadeIndexStream(prog, attribsOf(m), IndexType::UInt32, m.triangles, 0, 3 * m.triangle_count, 0,
+                     slots, shaded, singleThread());
     const ClipPlanes planes = ClipPlanes::forViewport({0, 0, w, h}, ClipDepth::NegativeOneToOne);
     struct Crossing {
         const float* v[3];

@@ -17,7 +17,6 @@ namespace sgl {
 
 namespace {
 
-constexpr uint32_t InvalidSlot = OutOfRangeSlot;
 /// Assembled primitives set up before the bins are rasterized and the batch memory reused:
 /// 8K triangle setups (152 bytes each) stay in a core's L2 until the tiles read them. On the
 /// 75K-triangle bunny at 1080p, 8K took 21.4 ms a frame against 23.9 ms for 32K on a quiet
@@ -80,7 +79,7 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
     if (clip.empty()) return stats;
 
     ThreadPool& pool = pool_ ? *pool_ : ThreadPool::shared();
-    // Vertex processing: each element's slot in shaded_, InvalidSlot when out of range.
+    // Vertex processing: each element's slot in shaded_, OutOfRangeSlot when out of range.
     uint32_t unwritten = 0;
     Topology topology = call.topology;
     uint64_t missing = 0;  // primitives that use vertices past the arrays (non-indexed)
@@ -197,7 +196,7 @@ void Renderer::setupPrimitive(const AssembledPrimitive& p, int nv, bool vertexEd
                               Batch& b, Chunk& k) {
     bool ok = true;
     for (int i = 0; i < nv; ++i)
-        ok = ok && p.v[i] != InvalidSlot && !(post_[p.v[i]].code & PostVertex::InvalidVertex);
+        ok = ok && p.v[i] != OutOfRangeSlot && !(post_[p.v[i]].code & PostVertex::InvalidVertex);
     if (!ok) {
         ++k.stats.invalid;
         return;

@@ -199,14 +199,4 @@ uint32_t shadeIndexStream(const Program& program, const VertexAttribs& in, Index
     return bad;
 }
 
-uint32_t shadeIndexedVertices(const Program& program, const VertexAttribs& in,
-                              std::vector<uint32_t>& indices, int varyingCount, ShadedVertices& out,
-                              ThreadPool& pool) {
-    std::vector<uint32_t> slots;
-    const uint32_t bad = shadeIndexStream(program, in, IndexType::UInt32, indices.data(), 0,
-                                          uint32_t(indices.size()), varyingCount, slots, out, pool);
-    indices = std::move(slots);
-    return bad;
-}
-
 }  // namespace sgl

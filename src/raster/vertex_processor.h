@@ -23,7 +23,7 @@ struct ShadedVertices {
     std::vector<uint8_t> valid;  ///< per slot: 1 when the vertex wrote a finite gl_Position
     /// Per slot edge flag (VertexAttribs::edgeFlag); empty when every flag is set.
     std::vector<uint8_t> edge;
-    /// Working memory of shadeIndexedVertices, kept between draws so that a large draw does
+    /// Working memory of shadeIndexStream, kept between draws so that a large draw does
     /// not allocate (and page-fault) its tables again every frame.
     std::vector<uint32_t> slotTable, vertexOfSlot;
 
@@ -47,11 +47,5 @@ constexpr uint32_t OutOfRangeSlot = 0xffffffffu;
 uint32_t shadeIndexStream(const Program& program, const VertexAttribs& in, IndexType type,
                           const void* indices, size_t first, uint32_t count, int varyingCount,
                           std::vector<uint32_t>& slots, ShadedVertices& out, ThreadPool& pool);
-
-/// Shades the vertices named by `indices` (already bounds-checked, each < vertexCount) and
-/// rewrites each index to its slot in `out`. Each unique vertex is shaded once per call.
-uint32_t shadeIndexedVertices(const Program& program, const VertexAttribs& in,
-                              std::vector<uint32_t>& indices, int varyingCount,
-                              ShadedVertices& out, ThreadPool& pool);
 
 }  // namespace sgl

@@ -121,8 +121,9 @@ V3 safeNormalize4(const V3& v) {
 // float. Each double product adds at most 2^-53 relative error and a squaring doubles the
 // error it squares, so the double result is within about n * 2^-53 (below 2^-42) of x^n, far
 // inside float's half ulp (2^-24): the float is the correctly rounded x^n except for values
-// that close to a rounding boundary. (glibc's powf, within 0.82 ulp, can be one ulp off.) About
-// a tenth of the cost of four powf calls; shininess is usually whole (the seeds use 32-100).
+// that close to a rounding boundary. (glibc's powf, within 0.82 ulp, can be one ulp off.) Four
+// lanes at once in place of four powf calls: 6% off a fill-bound Blinn-Phong frame (the
+// bench's small bunny at 1080p, 14.9 -> 14.0 ms). Shininess is usually whole (defaults 40, 60).
 constexpr uint32_t MaxWholeExponent = 1024;
 F4 powWhole(F4 x, uint32_t n) {
     using D4 = simd_native::D4;
