@@ -27,6 +27,14 @@ endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 
+# x86-64 gets the AVX2 and AVX-512 builds of the hot loops, chosen at run time
+# (util/simd_target.h); other targets have the scalar and vector builds only.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(SOFTGL_X86_BUILDS 1)
+else()
+  set(SOFTGL_X86_BUILDS 0)
+endif()
+
 # Modules, lowest first; each links only to the ones below it (docs/ARCHITECTURE.md).
 add_subdirectory(src/util)
 add_subdirectory(src/math)

@@ -243,8 +243,10 @@ void BM_Shade(benchmark::State& st) {
             }
             quads[q].mask = 15;
         }
+    // In batches of MaxQuadBatch, as the rasterizer calls it.
     for (auto _ : st) {
-        for (FragmentQuad& q : quads) prog.fragment(q);
+        for (size_t q = 0; q < quads.size(); q += MaxQuadBatch)
+            prog.fragmentQuads(&quads[q], MaxQuadBatch);
         benchmark::DoNotOptimize(quads.data());
     }
     st.counters["fragments/s"] = benchmark::Counter(

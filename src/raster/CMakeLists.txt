@@ -10,16 +10,15 @@ set_source_files_properties(tile_rasterizer_scalar.cpp PROPERTIES
 # taking them here is inline and local to this build, so no ABI is involved.
 set_source_files_properties(tile_rasterizer_vector.cpp PROPERTIES
   COMPILE_OPTIONS "-ffp-contract=off;-Wno-psabi")
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+# The avx512 target (util/simd_target.h) runs the AVX2 kernel: its lanes are a quad's four
+# doubles, which AVX2 already holds in one register.
+if(SOFTGL_X86_BUILDS)
   list(APPEND SOFTGL_KERNEL_SOURCES tile_rasterizer_avx2.cpp)
   set_source_files_properties(tile_rasterizer_avx2.cpp PROPERTIES
     COMPILE_OPTIONS "-ffp-contract=off;-mavx2")
-  set(SOFTGL_HAVE_AVX2_BUILD 1)
-else()
-  set(SOFTGL_HAVE_AVX2_BUILD 0)
 endif()
 set_source_files_properties(tile_rasterizer.cpp PROPERTIES
-  COMPILE_DEFINITIONS "SGL_HAVE_AVX2_BUILD=${SOFTGL_HAVE_AVX2_BUILD}")
+  COMPILE_DEFINITIONS "SGL_HAVE_AVX2_BUILD=${SOFTGL_X86_BUILDS}")
 
 add_library(softgl_raster STATIC
   binner.cpp clipper.cpp fragment_ops.cpp framebuffer.cpp pipeline.cpp primitive_assembly.cpp

@@ -296,6 +296,7 @@ TriangleKernel kernelOf(SimdTarget t) {
         case SimdTarget::Vector:
             return simd_vector::rasterizeTriangle;
         case SimdTarget::Avx2:
+        case SimdTarget::Avx512:
 #if SGL_HAVE_AVX2_BUILD
             return simd_avx2::rasterizeTriangle;
 #else
@@ -305,62 +306,7 @@ TriangleKernel kernelOf(SimdTarget t) {
     return nullptr;
 }
 
-SimdTarget bestTarget() {
-    if (simdTargetSupported(SimdTarget::Avx2)) return SimdTarget::Avx2;
-    return SimdTarget::Vector;
-}
-
-SimdTarget initialTarget() {
-    const char* env = std::getenv("SOFTGL_SIMD");
-    if (env && *env) {
-        for (SimdTarget t : {SimdTarget::Scalar, SimdTarget::Vector, SimdTarget::Avx2})
-            if (std::strcmp(env, simdTargetName(t)) == 0 && simdTargetSupported(t)) return t;
-        // An unknown or unsupported name falls back to the best build (documented).
-    }
-    return bestTarget();
-}
-
-std::atomic<int>& currentTarget() {
-    static std::atomic<int> t{int(initialTarget())};
-    return t;
-}
-
 }  // namespace
-
-const char* simdTargetName(SimdTarget t) {
-    switch (t) {
-        case SimdTarget::Scalar:
-            return "scalar";
-        case SimdTarget::Vector:
-            return "vector";
-        case SimdTarget::Avx2:
-            return "avx2";
-    }
-    return "?";
-}
-
-bool simdTargetSupported(SimdTarget t) {
-    switch (t) {
-        case SimdTarget::Scalar:
-        case SimdTarget::Vector:
-            return true;
-        case SimdTarget::Avx2:
-#if SGL_HAVE_AVX2_BUILD
-            return __builtin_cpu_supports("avx2");
-#else
-            return false;
-#endif
-    }
-    return false;
-}
-
-SimdTarget simdTarget() { return SimdTarget(currentTarget().load(std::memory_order_relaxed)); }
-
-bool setSimdTarget(SimdTarget t) {
-    if (!simdTargetSupported(t)) return false;
-    currentTarget().store(int(t), std::memory_order_relaxed);
-    return true;
-}
 
 int rasterizeTriangle(const FragmentContext& ctx, const TriangleSetup& t, const PixelRect& rect) {
     return kernelOf(simdTarget())(ctx, t, rect);

@@ -201,8 +201,20 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
     VaryingPlan plan;
     plan.prepare(ctx.layout, t);
     const bool needQ = plan.persp || ctx.readsFragCoord || !fast;
-    FragmentQuad quad;
-    quad.gl_FrontFacing = t.frontFacing;
+    // Quads for fragment() on the fast path are shaded in batches of up to MaxQuadBatch
+    // (Program::fragmentQuads): they are of one triangle, so they do not overlap, and writing
+    // each after its batch is shaded gives the pixels of shading and writing one at a time.
+    // `quads[0]` also serves the processQuad path, one quad at a time.
+    FragmentQuad quads[MaxQuadBatch];
+    struct Pending {
+        U4 keys, stored;
+        uint32_t mask;
+        int qx, qy;
+        size_t row0, row1;
+        bool block;
+    } pending[MaxQuadBatch];
+    int batched = 0;
+    for (FragmentQuad& q : quads) q.gl_FrontFacing = t.frontFacing;
 
     const int qx0 = r.x0 & ~1, qy0 = r.y0 & ~1;
     // Edge k at the four lanes of the quad at (qx, qy) is E_k(qx, qy) + laneE[k]; stepping by a
@@ -225,6 +237,20 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
     const F4 laneX = F4::of(0.5f, 1.5f, 0.5f, 1.5f), laneY = F4::of(0.5f, 0.5f, 1.5f, 1.5f);
 
     int written = 0;
+    auto shadeBatch = [&]() SGL_SIMD_INLINE_LAMBDA {
+        ctx.program->fragmentQuads(quads, batched);
+        for (int b = 0; b < batched; ++b) {
+            const Pending& pq = pending[b];
+            const uint32_t mask = pq.mask & quads[b].mask;  // a shader may only remove coverage
+            if (!mask) continue;
+            uint8_t px[16];
+            packUnorm8(quads[b].gl_FragColor, px);
+            const U4 packed = U4::load(reinterpret_cast<const uint32_t*>(px));
+            written += writeQuad(pq.block, mask, pq.keys, pq.stored, pretest, packed, pq.qx, pq.qy,
+                                 pq.row0, pq.row1);
+        }
+        batched = 0;
+    };
     for (int qy = qy0; qy <= r.y1; qy += 2) {
         double qe[3] = {rowE[0], rowE[1], rowE[2]};
         for (int k = 0; k < 3; ++k) rowE[k] += stepY[k];
@@ -329,6 +355,7 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
                         writeQuad(block, mask, keys, stored, pretest, packed, qx, qy, row0, row1);
                     continue;
                 }
+                FragmentQuad& quad = quads[fast ? batched : 0];
                 plan.apply(p1, p2, s1, s2, quad);
                 // gl_FragCoord for programs that read it, and always for processQuad, which
                 // presets gl_FragDepth from its z.
@@ -354,17 +381,12 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
                 }
                 // gl_FragDepth is not preset: the fast path runs only for programs that do not
                 // write depth, and an output is never read.
-                ctx.program->fragment(quad);
-                mask &= quad.mask;  // a shader may only remove coverage
-                if (!mask) continue;
-                uint8_t px[16];
-                packUnorm8(quad.gl_FragColor, px);
-                const U4 packed = U4::load(reinterpret_cast<const uint32_t*>(px));
-                written +=
-                    writeQuad(block, mask, keys, stored, pretest, packed, qx, qy, row0, row1);
+                pending[batched] = {keys, stored, mask, qx, qy, row0, row1, block};
+                if (++batched == MaxQuadBatch) shadeBatch();
             }
         }
     }
+    if (batched) shadeBatch();
     return written;
 }
 

@@ -5,7 +5,8 @@
 #include <cmath>
 #include <cstring>
 
-#include "util/simd.h"
+#include "shader/builtin_lanes.h"
+#include "util/simd_target.h"
 
 namespace sgl {
 
@@ -97,84 +98,34 @@ void BlinnPhongProgram::vertex(const VertexAttribs& in, uint32_t index, VertexOu
 }
 namespace {
 
-// The quad's four lanes at once (util/simd.h), with the operations of the scalar vec3 code in
-// the same order (dot products start from 0 as dot() does), so the colours are the ones a
-// lane-by-lane loop gives.
-using F4 = simd_native::F4;
-struct V3 {
-    F4 x, y, z;
-};
-V3 loadVarying3(const FragmentQuad& q, int slot) {
-    return {F4::load(q.varyings[slot]), F4::load(q.varyings[slot + 1]),
-            F4::load(q.varyings[slot + 2])};
-}
-F4 dot3(const V3& a, const V3& b) { return F4::splat(0.0f) + a.x * b.x + a.y * b.y + a.z * b.z; }
-V3 safeNormalize4(const V3& v) {
-    const F4 l = simd_native::sqrt(dot3(v, v));
-    const auto ok = l > F4::splat(0.0f);
-    return {simd_native::select<float>(ok, v.x / l, F4::splat(0.0f)),
-            simd_native::select<float>(ok, v.y / l, F4::splat(0.0f)),
-            simd_native::select<float>(ok, v.z / l, F4::splat(1.0f))};
-}
+using QuadsFn = void (*)(const BlinnPhongProgram&, FragmentQuad*, int);
 
-// x^n for a whole exponent n <= MaxWholeExponent: binary powering in double, rounded once to
-// float. Each double product adds at most 2^-53 relative error and a squaring doubles the
-// error it squares, so the double result is within about n * 2^-53 (below 2^-42) of x^n, far
-// inside float's half ulp (2^-24): the float is the correctly rounded x^n except for values
-// that close to a rounding boundary. (glibc's powf, within 0.82 ulp, can be one ulp off.) Four
-// lanes at once in place of four powf calls: 6% off a fill-bound Blinn-Phong frame (the
-// bench's small bunny at 1080p, 14.9 -> 14.0 ms). Shininess is usually whole (defaults 40, 60).
-constexpr uint32_t MaxWholeExponent = 1024;
-F4 powWhole(F4 x, uint32_t n) {
-    using D4 = simd_native::D4;
-    D4 base = simd_native::convert<double>(x), r = D4::splat(1.0);
-    for (;;) {
-        if (n & 1) r = r * base;
-        n >>= 1;
-        if (!n) break;
-        base = base * base;
+// The build util/simd_target.h selects (the scalar target has no build of its own here: the
+// vector build's IEEE lane operations are its reference).
+QuadsFn blinnPhongBuild() {
+    switch (simdTarget()) {
+        case SimdTarget::Scalar:
+        case SimdTarget::Vector:
+            break;
+#if SGL_HAVE_X86_BUILDS
+        case SimdTarget::Avx2:
+            return simd_avx2::blinnPhongQuads;
+        case SimdTarget::Avx512:
+            return simd_avx512::blinnPhongQuads;
+#else
+        case SimdTarget::Avx2:
+        case SimdTarget::Avx512:
+            break;
+#endif
     }
-    return simd_native::convert<float>(r);
+    return simd_vector::blinnPhongQuads;
 }
 
 }  // namespace
 
-void BlinnPhongProgram::fragment(FragmentQuad& quad) const {
-    using simd_native::max;
-    const F4 zero = F4::splat(0.0f);
-    const V3 pEye = loadVarying3(quad, 0);
-    const V3 n = safeNormalize4(loadVarying3(quad, 3));
-    // lambert(): I * max(0, N.L) / r^2 with r^2 clamped away from 0.
-    const V3 d{F4::splat(light.positionEye.x) - pEye.x, F4::splat(light.positionEye.y) - pEye.y,
-               F4::splat(light.positionEye.z) - pEye.z};
-    const F4 r2 = max(dot3(d, d), F4::splat(1e-12f));
-    const F4 r = simd_native::sqrt(r2);
-    const V3 l{d.x / r, d.y / r, d.z / r};
-    const F4 nl = dot3(n, l);
-    const F4 intensity = F4::splat(light.intensity);
-    const F4 diffuse = intensity * max(zero, nl) / r2;
-    const V3 v = safeNormalize4({zero - pEye.x, zero - pEye.y, zero - pEye.z});  // eye at origin
-    const V3 h = safeNormalize4({l.x + v.x, l.y + v.y, l.z + v.z});
-    const F4 nh = max(zero, dot3(n, h));
-    F4 lobe;
-    if (shininess >= 0.0f && shininess <= float(MaxWholeExponent) &&
-        shininess == std::floor(shininess)) {
-        lobe = powWhole(nh, uint32_t(shininess));
-    } else {
-        float p[4];
-        for (int i = 0; i < 4; ++i) p[i] = std::pow(nh[i], shininess);
-        lobe = F4::load(p);
-    }
-    const F4 sp = simd_native::select<float>(nl > zero, intensity * lobe / r2, zero);
-    const F4 cr = F4::splat(ka.x) + F4::splat(kd.x) * diffuse + F4::splat(ks.x) * sp;
-    const F4 cg = F4::splat(ka.y) + F4::splat(kd.y) * diffuse + F4::splat(ks.y) * sp;
-    const F4 cb = F4::splat(ka.z) + F4::splat(kd.z) * diffuse + F4::splat(ks.z) * sp;
-    const F4 channels[4] = {cr, cg, cb, F4::splat(1.0f)};
-    F4 rgba[4];
-    simd_native::transpose4(channels, rgba);
-    static_assert(sizeof(vec4) == sizeof(F4::Raw));
-    for (int i = 0; i < 4; ++i)
-        std::memcpy(static_cast<void*>(&quad.gl_FragColor[i]), &rgba[i].v, sizeof(vec4));
+void BlinnPhongProgram::fragment(FragmentQuad& quad) const { blinnPhongBuild()(*this, &quad, 1); }
+void BlinnPhongProgram::fragmentQuads(FragmentQuad* quads, int count) const {
+    blinnPhongBuild()(*this, quads, count);
 }
 
 void DepthViewProgram::vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const {

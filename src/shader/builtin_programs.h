@@ -100,6 +100,8 @@ public:
     VaryingLayout layout() const override;
     void vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const override;
     void fragment(FragmentQuad& quad) const override;
+    /// Up to four quads in one pass of 16 lanes where the CPU has AVX-512 (builtin_lanes.inc).
+    void fragmentQuads(FragmentQuad* quads, int count) const override;
     bool readsFragCoord() const override { return false; }
 };
 

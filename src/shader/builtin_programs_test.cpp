@@ -1,16 +1,22 @@
 // SPDX-License-Identifier: MIT
-// BlinnPhongProgram's four-lane fragment stage against the formula evaluated one fragment at a
-// time in float, with the same operations in the same order. The specular lobe is the one
-// place they may differ: for a whole shininess the shader raises to the power exactly (binary
-// powering in double, rounded once), so the reference uses the correctly rounded double pow;
-// otherwise both use std::pow(float, float).
+// BlinnPhongProgram's fragment stage, in every SIMD build and batch size, against the formula
+// evaluated one fragment at a time in float, with the same operations in the same order. The
+// specular lobe is the one place they may differ: for a whole shininess the shader raises to the
+// power exactly (binary powering in double, rounded once), so the reference uses the correctly
+// rounded double pow; otherwise both use std::pow(float, float).
 #include "shader/builtin_programs.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <random>
+#include <vector>
+
+#include "util/simd_target.h"
 
 namespace sgl {
 namespace {
@@ -58,8 +64,12 @@ vec3 reference(const BlinnPhongProgram& prog, const Lane& f, bool exactLobe) {
 }
 
 // Random quads of eye positions in front of the eye and normals facing about anywhere, many
-// with the light near the mirror direction so that N.H is close to 1 and the lobe matters.
-int countMismatches(float shininess, bool exactLobe, int quads, int* lobeLit) {
+// with the light near the mirror direction so that N.H is close to 1 and the lobe matters; a
+// few lanes with a zero normal or at the eye (safeNormalize's fallback). The quads are shaded
+// `batch` at a time through fragmentQuads (1: fragment()) with the build `target`.
+int countMismatches(float shininess, bool exactLobe, int quads, int* lobeLit, SimdTarget target,
+                    int batch) {
+    EXPECT_TRUE(setSimdTarget(target));
     BlinnPhongProgram prog;
     prog.shininess = shininess;
     prog.light.positionEye = vec3(1.5f, 2.0f, 0.5f);
@@ -67,13 +77,12 @@ int countMismatches(float shininess, bool exactLobe, int quads, int* lobeLit) {
     prog.ks = vec3(0.5f, 0.45f, 0.4f);
     std::mt19937 rng(1234);
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-    int mismatches = 0;
-    *lobeLit = 0;
+    std::vector<FragmentQuad> all(static_cast<size_t>(quads));
+    std::vector<std::array<Lane, 4>> lanes(static_cast<size_t>(quads));
     for (int q = 0; q < quads; ++q) {
-        FragmentQuad quad;
-        Lane lanes[4];
+        FragmentQuad& quad = all[size_t(q)];
         for (int i = 0; i < 4; ++i) {
-            Lane& f = lanes[i];
+            Lane& f = lanes[size_t(q)][size_t(i)];
             f.p[0] = u(rng);
             f.p[1] = u(rng);
             f.p[2] = -3.0f + u(rng);
@@ -84,43 +93,84 @@ int countMismatches(float shininess, bool exactLobe, int quads, int* lobeLit) {
             for (int k = 0; k < 3; ++k) h[k] = h[k] / hl - f.p[k] / pl;
             const bool highlight = (q + i) % 2 == 0;
             for (int k = 0; k < 3; ++k) f.n[k] = highlight ? h[k] + 0.05f * u(rng) : u(rng);
+            if (q % 37 == 5 && i == 1)
+                for (float& c : f.n) c = 0.0f;
+            if (q % 41 == 7 && i == 2)
+                for (float& c : f.p) c = 0.0f;
             for (int k = 0; k < 3; ++k) {
                 quad.varyings[k][i] = f.p[k];
                 quad.varyings[3 + k][i] = f.n[k];
             }
         }
         quad.mask = 0xf;
-        prog.fragment(quad);
+    }
+    for (int q = 0; q < quads; q += batch) {
+        const int n = std::min(batch, quads - q);
+        if (batch == 1)
+            prog.fragment(all[size_t(q)]);
+        else
+            prog.fragmentQuads(&all[size_t(q)], n);
+    }
+    int mismatches = 0;
+    *lobeLit = 0;
+    for (int q = 0; q < quads; ++q)
         for (int i = 0; i < 4; ++i) {
-            const vec3 want = reference(prog, lanes[i], exactLobe);
-            const vec4 got = quad.gl_FragColor[i];
+            const vec3 want = reference(prog, lanes[size_t(q)][size_t(i)], exactLobe);
+            const vec4 got = all[size_t(q)].gl_FragColor[i];
             if (std::memcmp(&got, &want, sizeof want) != 0 || got.w != 1.0f) ++mismatches;
             if (got.x > 0.9f) ++*lobeLit;
         }
-    }
     return mismatches;
 }
 
-TEST(BlinnPhong, WholeShininessGivesTheCorrectlyRoundedPower) {
-    for (float s : {1.0f, 2.0f, 32.0f, 60.0f, 100.0f, 1000.0f}) {
-        int lit = 0;
-        EXPECT_EQ(countMismatches(s, /*exactLobe=*/true, 4000, &lit), 0) << "shininess " << s;
-        EXPECT_GT(lit, 100) << "shininess " << s << ": the highlight was too rarely bright";
+// Every build this CPU runs, each with every batch size: the same colours as the one-fragment
+// formula (so the same as each other).
+class BlinnPhong : public ::testing::Test {
+  protected:
+    void TearDown() override { setSimdTarget(saved_); }
+    template <class F>
+    void forEachBuild(F f) {
+        for (SimdTarget t :
+             {SimdTarget::Scalar, SimdTarget::Vector, SimdTarget::Avx2, SimdTarget::Avx512}) {
+            if (!simdTargetSupported(t)) {
+                std::printf("note: no %s build on this CPU\n", simdTargetName(t));
+                continue;
+            }
+            for (int batch = 1; batch <= MaxQuadBatch; ++batch) f(t, batch);
+        }
     }
+    SimdTarget saved_ = simdTarget();
+};
+
+TEST_F(BlinnPhong, WholeShininessGivesTheCorrectlyRoundedPower) {
+    forEachBuild([](SimdTarget t, int batch) {
+        for (float s : {1.0f, 2.0f, 32.0f, 60.0f, 100.0f, 1000.0f}) {
+            int lit = 0;
+            EXPECT_EQ(countMismatches(s, /*exactLobe=*/true, 4003, &lit, t, batch), 0)
+                << "shininess " << s << ", " << simdTargetName(t) << ", batch " << batch;
+            EXPECT_GT(lit, 100) << "shininess " << s << ": the highlight was too rarely bright";
+        }
+    });
 }
 
-TEST(BlinnPhong, OtherShininessUsesPowf) {
-    for (float s : {0.5f, 32.5f, 1500.0f}) {
-        int lit = 0;
-        EXPECT_EQ(countMismatches(s, /*exactLobe=*/false, 4000, &lit), 0) << "shininess " << s;
-    }
+TEST_F(BlinnPhong, OtherShininessUsesPowf) {
+    forEachBuild([](SimdTarget t, int batch) {
+        for (float s : {0.5f, 32.5f, 1500.0f}) {
+            int lit = 0;
+            EXPECT_EQ(countMismatches(s, /*exactLobe=*/false, 4003, &lit, t, batch), 0)
+                << "shininess " << s << ", " << simdTargetName(t) << ", batch " << batch;
+        }
+    });
 }
 
-TEST(BlinnPhong, ZeroShininessIsOneAsPow) {
+TEST_F(BlinnPhong, ZeroShininessIsOneAsPow) {
     // pow(x, 0) is 1 even for x == 0 (a normal facing away from H), so the lobe is ks * I / r^2
     // wherever N.L > 0.
-    int lit = 0;
-    EXPECT_EQ(countMismatches(0.0f, /*exactLobe=*/true, 1000, &lit), 0);
+    forEachBuild([](SimdTarget t, int batch) {
+        int lit = 0;
+        EXPECT_EQ(countMismatches(0.0f, /*exactLobe=*/true, 1001, &lit, t, batch), 0)
+            << simdTargetName(t) << ", batch " << batch;
+    });
 }
 
 }  // namespace

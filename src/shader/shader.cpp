@@ -5,6 +5,10 @@
 
 namespace sgl {
 
+void Program::fragmentQuads(FragmentQuad* quads, int count) const {
+    for (int i = 0; i < count; ++i) fragment(quads[i]);
+}
+
 namespace {
 
 int typeSize(AttribType t) {

@@ -108,6 +108,9 @@ struct FragmentQuad {
     float dFdy(int slot) const { return varyings[slot][2] - varyings[slot][0]; }
 };
 
+/// Most quads the rasterizer hands to Program::fragmentQuads at once.
+constexpr int MaxQuadBatch = 4;
+
 /// The varyings a program writes: how many floats, and how each is interpolated.
 struct VaryingLayout {
     int count = 0;
@@ -131,7 +134,8 @@ struct DirectColor {
 };
 
 /// A shader program. Implementations hold their uniforms as members; raster/ calls vertex()
-/// once per unique vertex of a draw and fragment() once per 2x2 quad that has coverage.
+/// once per unique vertex of a draw and fragment() (or fragmentQuads()) once per 2x2 quad that
+/// has coverage.
 /// Both are const and may be called from several threads at once.
 class Program {
 public:
@@ -142,6 +146,12 @@ public:
     virtual void vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const = 0;
     /// Writes quad.gl_FragColor for the covered lanes; may clear quad.mask bits (discard).
     virtual void fragment(FragmentQuad& quad) const = 0;
+    /// fragment() on each of quads[0 .. count), 1 <= count <= MaxQuadBatch: quads of one
+    /// primitive that do not overlap. A program may shade them together (wider SIMD), with the
+    /// results fragment() gives each.
+    /// (Defined out of line in shader.cpp: an inline definition would be emitted by every SIMD
+    /// build of the kernel that calls it; tests/raster/check_kernel_symbols.sh.)
+    virtual void fragmentQuads(FragmentQuad* quads, int count) const;
 
     /// True when fragment() writes gl_FragDepth (disables early depth testing).
     virtual bool writesDepth() const { return false; }

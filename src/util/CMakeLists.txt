@@ -1,4 +1,7 @@
-add_library(softgl_util STATIC error.cpp string_printf.cpp image.cpp gif_writer.cpp thread_pool.cpp)
+add_library(softgl_util STATIC error.cpp string_printf.cpp image.cpp gif_writer.cpp thread_pool.cpp
+  simd_target.cpp)
+set_source_files_properties(simd_target.cpp PROPERTIES
+  COMPILE_DEFINITIONS "SGL_HAVE_X86_BUILDS=${SOFTGL_X86_BUILDS}")
 find_package(Threads REQUIRED)
 target_include_directories(softgl_util PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(softgl_util PUBLIC softgl_warnings softgl_opt Threads::Threads PRIVATE PkgConfig::STB)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Determinism across SIMD builds (issue #5): the triangle kernel's scalar, vector and AVX2
-// builds (raster/tile_rasterizer_simd.inc) give bit-identical colour, depth and statistics.
+// builds (raster/tile_rasterizer_simd.inc), and the fragment-stage lane builds up to AVX-512
+// (shader/builtin_lanes.inc, quads shaded in batches), give bit-identical colour, depth and
+// statistics.
 // Each scene varies what the kernel branches on: depth format and function, depth writes,
 // polygon offset, blending and colour masks (the processQuad path), each interpolation mode,
 // gl_FragCoord, discard, a scissor rectangle with odd edges, and perspective (w != 1).
@@ -11,6 +13,7 @@
 #include "raster/pipeline.h"
 #include "raster/tile_rasterizer.h"
 #include "reference_raster.h"
+#include "shader/builtin_programs.h"
 
 namespace sgl {
 namespace {
@@ -51,6 +54,7 @@ struct Scene {
     CompareFunc func = CompareFunc::Less;
     bool depthTest = true, depthWrite = true, blend = false, colorMask = false;
     bool offset = false, scissor = false, discard = false;
+    bool phong = false;  ///< BlinnPhongProgram (batched fragmentQuads) instead of the probe
     Interpolation interpolation = Interpolation::Smooth;
 };
 
@@ -99,7 +103,12 @@ Rendered render(const Scene& sc) {
     }
     DrawCall dc;
     dc.count = uint32_t(pos.size());
-    const Result<DrawStats> s = r.draw(fb, st, prog, harness::makeAttribs(pos, &col), dc);
+    // Blinn-Phong: clip positions as eye positions (identity transforms), colours as normals.
+    BlinnPhongProgram phong;
+    phong.light = {vec3(1.5f, 2.0f, 0.5f), 11.0f};
+    phong.shininess = 32.0f;
+    const Program& used = sc.phong ? static_cast<const Program&>(phong) : prog;
+    const Result<DrawStats> s = r.draw(fb, st, used, harness::makeAttribs(pos, &col), dc);
     EXPECT_TRUE(s.ok());
     Rendered out;
     if (s.ok()) out.fragments = s->fragments;
@@ -149,6 +158,9 @@ std::vector<Scene> scenes() {
         s.interpolation = i;
         v.push_back(s);
     }
+    s = {};
+    s.phong = true;
+    v.push_back(s);
     return v;
 }
 
@@ -160,11 +172,13 @@ class SimdBuilds : public ::testing::Test {
 
 TEST_F(SimdBuilds, EveryBuildGivesTheScalarPixels) {
     std::vector<SimdTarget> targets;
-    for (SimdTarget t : {SimdTarget::Vector, SimdTarget::Avx2})
+    for (SimdTarget t : {SimdTarget::Vector, SimdTarget::Avx2, SimdTarget::Avx512})
         if (simdTargetSupported(t)) targets.push_back(t);
     ASSERT_FALSE(targets.empty()) << "the vector build is always there";
-    if (!simdTargetSupported(SimdTarget::Avx2))
-        std::printf("note: this CPU or build has no AVX2; comparing scalar and vector only\n");
+    for (SimdTarget t : {SimdTarget::Avx2, SimdTarget::Avx512})
+        if (!simdTargetSupported(t))
+            std::printf("note: this CPU or build has no %s build; not compared\n",
+                        simdTargetName(t));
     const std::vector<Scene> all = scenes();
     for (size_t i = 0; i < all.size(); ++i) {
         ASSERT_TRUE(setSimdTarget(SimdTarget::Scalar));
@@ -185,6 +199,9 @@ TEST_F(SimdBuilds, SelectionFollowsSupport) {
     EXPECT_TRUE(setSimdTarget(SimdTarget::Scalar));
     EXPECT_EQ(simdTarget(), SimdTarget::Scalar);
     EXPECT_STREQ(simdTargetName(SimdTarget::Avx2), "avx2");
+    EXPECT_STREQ(simdTargetName(SimdTarget::Avx512), "avx512");
+    if (simdTargetSupported(SimdTarget::Avx512))
+        EXPECT_TRUE(simdTargetSupported(SimdTarget::Avx2)) << "avx512 runs the AVX2 kernel";
     if (!simdTargetSupported(SimdTarget::Avx2)) {
         EXPECT_FALSE(setSimdTarget(SimdTarget::Avx2));
         EXPECT_EQ(simdTarget(), SimdTarget::Scalar) << "an unsupported build leaves the choice";

@@ -1,0 +1,215 @@
+// SPDX-License-Identifier: MIT
+// The built-in fragment stages that are worth widening, compiled once per instruction-set build
+// (builtin_lanes_vector, _avx2 and _avx512.cpp define SGL_SIMD_NS and include this file;
+// builtin_programs.cpp picks one per util/simd_target.h). A stage runs on N lanes at once: one
+// quad (N = 4) or, where the build has 512-bit registers, up to four quads of a primitive
+// (N = 16) in one pass, which shares the long divide/square-root chains of the formula between
+// them (issue #5: 3.4x the quads per second of one quad at a time on the bench's CPU).
+//
+// Every lane sees the IEEE operations of the one-fragment formula in the same order (no fused
+// multiply-add: -ffp-contract=off; no approximate reciprocal), whatever N is, so every build
+// and every batch size gives the same colours (src/shader/builtin_programs_test.cpp,
+// tests/raster/simd_test.cpp).
+#include <cmath>
+#include <cstring>
+#include <utility>
+
+#include "shader/builtin_programs.h"
+#include "shader/builtin_lanes.h"
+#include "util/simd.h"
+
+namespace sgl::SGL_SIMD_NS {
+
+namespace {
+
+template <int N>
+struct Wide {
+    typedef float F __attribute__((vector_size(4 * N)));
+    typedef double D __attribute__((vector_size(8 * N)));
+};
+
+template <int N>
+using F = typename Wide<N>::F;
+template <int N>
+using D = typename Wide<N>::D;
+
+// x in every lane: x - 0 is x exactly (-0 included), and GCC lowers it to one broadcast (a loop
+// over the lanes becomes N masked broadcasts).
+template <int N>
+SGL_SIMD_INLINE F<N> splat(float x) {
+    return x - F<N>{};
+}
+
+template <int N>
+SGL_SIMD_INLINE F<N> sqrtLanes(F<N> x) {
+#if defined(__AVX512F__)
+    // The zero-masking form: GCC 12's _mm512_sqrt_ps warns on its own undefined passthrough.
+    if constexpr (N == 16) return (F<N>)_mm512_maskz_sqrt_ps(__mmask16(0xffff), (__m512)x);
+#endif
+#if defined(__AVX__)
+    if constexpr (N == 8) return (F<N>)_mm256_sqrt_ps((__m256)x);
+#endif
+#if defined(__SSE2__)
+    if constexpr (N == 4) return (F<N>)_mm_sqrt_ps((__m128)x);
+#endif
+    F<N> r;
+    for (int i = 0; i < N; ++i) r[i] = __builtin_sqrtf(x[i]);
+    return r;
+}
+
+// std::max(a, b) per lane: a < b ? b : a.
+template <int N>
+SGL_SIMD_INLINE F<N> maxLanes(F<N> a, F<N> b) {
+    return a < b ? b : a;
+}
+
+template <int N>
+struct V3 {
+    F<N> x, y, z;
+};
+
+template <int N>
+SGL_SIMD_INLINE F<N> dot3(const V3<N>& a, const V3<N>& b) {
+    return splat<N>(0.0f) + a.x * b.x + a.y * b.y + a.z * b.z;
+}
+
+// v / |v|, or (0, 0, 1) where |v| is 0 (safeNormalize of builtin_programs.cpp).
+template <int N>
+SGL_SIMD_INLINE V3<N> safeNormalize(const V3<N>& v) {
+    const F<N> l = sqrtLanes<N>(dot3(v, v));
+    const auto ok = l > splat<N>(0.0f);
+    return {ok ? v.x / l : splat<N>(0.0f), ok ? v.y / l : splat<N>(0.0f),
+            ok ? v.z / l : splat<N>(1.0f)};
+}
+
+// The widest vector this build holds in one register. GCC lowers a wider vector type through
+// memory, statement by statement, so wider values are split into halves first.
+#if defined(__AVX512F__)
+constexpr size_t NativeBytes = 64;
+#elif defined(__AVX__)
+constexpr size_t NativeBytes = 32;
+#else
+constexpr size_t NativeBytes = 16;
+#endif
+
+template <size_t Offset, size_t... I>
+constexpr std::index_sequence<(Offset + I)...> offsetSequence(std::index_sequence<I...>) {
+    return {};
+}
+template <int N, size_t... I>
+SGL_SIMD_INLINE F<N / 2> halfOf(F<N> x, std::index_sequence<I...>) {
+    return __builtin_shufflevector(x, x, int(I)...);
+}
+template <int N, size_t... I>
+SGL_SIMD_INLINE F<2 * N> concat(F<N> a, F<N> b, std::index_sequence<I...>) {
+    return __builtin_shufflevector(a, b, int(I)...);
+}
+template <int N>
+SGL_SIMD_INLINE F<N / 2> lowHalf(F<N> x) {
+    return halfOf<N>(x, std::make_index_sequence<N / 2>());
+}
+template <int N>
+SGL_SIMD_INLINE F<N / 2> highHalf(F<N> x) {
+    return halfOf<N>(x, offsetSequence<N / 2>(std::make_index_sequence<N / 2>()));
+}
+
+// x^n by binary powering in double, rounded once to float (builtin_lanes.h).
+template <int N>
+SGL_SIMD_INLINE F<N> powWhole(F<N> x, uint32_t n) {
+    if constexpr (sizeof(D<N>) > NativeBytes && N > 2) {
+        return concat<N / 2>(powWhole<N / 2>(lowHalf<N>(x), n), powWhole<N / 2>(highHalf<N>(x), n),
+                             std::make_index_sequence<N>());
+    } else {
+        D<N> base = __builtin_convertvector(x, D<N>), r = 1.0 - D<N>{};
+        for (;;) {
+            if (n & 1) r = r * base;
+            n >>= 1;
+            if (!n) break;
+            base = base * base;
+        }
+        return __builtin_convertvector(r, F<N>);
+    }
+}
+
+// Lanes 4j .. 4j + 3 from quad j's component `slot`, joined in registers (building the vector
+// in memory from 16-byte pieces would stall each wide load on store forwarding).
+template <int N>
+SGL_SIMD_INLINE F<N> load(const FragmentQuad* quads, int slot) {
+    if constexpr (N == 4) {
+        F<4> r;
+        std::memcpy(&r, quads[0].varyings[slot], sizeof r);
+        return r;
+    } else {
+        return concat<N / 2>(load<N / 2>(quads, slot), load<N / 2>(quads + N / 8, slot),
+                             std::make_index_sequence<N>());
+    }
+}
+
+// Lanes 4j .. 4j + 3 of x.
+template <int N>
+SGL_SIMD_INLINE F<4> quadLanes(F<N> x, int j) {
+    if constexpr (N == 4) {
+        return x;
+    } else {
+        return j < N / 8 ? quadLanes<N / 2>(lowHalf<N>(x), j)
+                         : quadLanes<N / 2>(highHalf<N>(x), j - N / 8);
+    }
+}
+
+template <int N>
+SGL_SIMD_INLINE void blinnPhong(const BlinnPhongProgram& p, FragmentQuad* quads) {
+    const F<N> zero = splat<N>(0.0f);
+    const V3<N> pEye{load<N>(quads, 0), load<N>(quads, 1), load<N>(quads, 2)};
+    const V3<N> n = safeNormalize<N>({load<N>(quads, 3), load<N>(quads, 4), load<N>(quads, 5)});
+    // lambert(): I * max(0, N.L) / r^2 with r^2 clamped away from 0.
+    const V3<N> d{splat<N>(p.light.positionEye.x) - pEye.x, splat<N>(p.light.positionEye.y) - pEye.y,
+                  splat<N>(p.light.positionEye.z) - pEye.z};
+    const F<N> r2 = maxLanes<N>(dot3(d, d), splat<N>(1e-12f));
+    const F<N> r = sqrtLanes<N>(r2);
+    const V3<N> l{d.x / r, d.y / r, d.z / r};
+    const F<N> nl = dot3(n, l);
+    const F<N> intensity = splat<N>(p.light.intensity);
+    const F<N> diffuse = intensity * maxLanes<N>(zero, nl) / r2;
+    const V3<N> v = safeNormalize<N>({zero - pEye.x, zero - pEye.y, zero - pEye.z});  // eye at 0
+    const V3<N> h = safeNormalize<N>({l.x + v.x, l.y + v.y, l.z + v.z});
+    const F<N> nh = maxLanes<N>(zero, dot3(n, h));
+    F<N> lobe;
+    if (p.shininess >= 0.0f && p.shininess <= float(MaxWholeExponent) &&
+        p.shininess == std::floor(p.shininess)) {
+        lobe = powWhole<N>(nh, uint32_t(p.shininess));
+    } else {
+        for (int i = 0; i < N; ++i) lobe[i] = std::pow(nh[i], p.shininess);
+    }
+    const F<N> sp = nl > zero ? intensity * lobe / r2 : zero;
+    const F<N> ch[3] = {splat<N>(p.ka.x) + splat<N>(p.kd.x) * diffuse + splat<N>(p.ks.x) * sp,
+                        splat<N>(p.ka.y) + splat<N>(p.kd.y) * diffuse + splat<N>(p.ks.y) * sp,
+                        splat<N>(p.ka.z) + splat<N>(p.kd.z) * diffuse + splat<N>(p.ks.z) * sp};
+    // Each quad's colours as four whole RGBA vectors (a later wide load of a colour is then not
+    // a stall on four narrow stores).
+    for (int j = 0; j < N / 4; ++j) {
+        F4 channels[4];
+        for (int c = 0; c < 3; ++c) channels[c].v = quadLanes<N>(ch[c], j);
+        channels[3] = F4::splat(1.0f);
+        F4 rgba[4];
+        transpose4(channels, rgba);
+        static_assert(sizeof(vec4) == sizeof(F4::Raw));
+        for (int i = 0; i < 4; ++i)
+            std::memcpy(static_cast<void*>(&quads[j].gl_FragColor[i]), &rgba[i].v, sizeof(vec4));
+    }
+}
+
+}  // namespace
+
+__attribute__((flatten)) void blinnPhongQuads(const BlinnPhongProgram& p, FragmentQuad* quads,
+                                             int count) {
+#if defined(__AVX512F__)
+    // Four quads in 16 lanes, two in 8, one in 4.
+    for (; count >= 4; count -= 4, quads += 4) blinnPhong<16>(p, quads);
+#endif
+#if defined(__AVX__)
+    for (; count >= 2; count -= 2, quads += 2) blinnPhong<8>(p, quads);
+#endif
+    for (; count > 0; --count, ++quads) blinnPhong<4>(p, quads);
+}
+
+}  // namespace sgl::SGL_SIMD_NS
