@@ -695,6 +695,7 @@ void Context::draw(GLenum mode, VertexAttribs& attribs, const DrawCall& callIn) 
     f.alphaRef = alphaRef_;
     // Current values for attributes without arrays (GL 1.5 §2.8).
     attribs.attrib[attrib::Color].constant = color_;
+    if (!attribs.attrib[attrib::Color].data) f.constantColor = color_;
     attribs.attrib[attrib::Normal].constant = vec4(normal_, 0.0f);
     attribs.attrib[attrib::TexCoord].constant = texCoord_;
     attribs.edgeFlag.constant = vec4(edgeFlag_ ? 1.0f : 0.0f, 0, 0, 1);

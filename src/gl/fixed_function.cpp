@@ -69,6 +69,38 @@ FixedFunctionProgram::FixedFunctionProgram(const FixedFunctionState& s) : s_(s) 
     if (backSecondary_ >= 0) layout_.set(backSecondary_, 3, colors);
 }
 
+bool FixedFunctionProgram::directColor(DirectColor& out) const {
+    if (texCoord_ >= 0 || secondary_ || fogCoord_ >= 0 || s_.alphaTest || twoSided_) return false;
+    // A component equal at every vertex interpolates to itself exactly (v0 + w1 (v1 - v0) +
+    // w2 (v2 - v0) with zero differences, the kernel's form, for the finite weights of covered
+    // fragments), so reporting it as a constant gives fragment()'s pixels and saves the
+    // perspective weights where nothing else varies (a glColor draw without lighting, as
+    // ConstantColorProgram). vertex() clamps colours to [0, 1] (§2.14.6).
+    const std::optional<vec4> c =
+        s_.constantColor ? std::optional(clamp(*s_.constantColor, 0.0f, 1.0f)) : std::nullopt;
+    if (!s_.lighting.enabled) {
+        if (c) {
+            out = {0, 0, *c};
+            return true;
+        }
+        out = {0, 4, vec4(0, 0, 0, 1)};
+        return true;
+    }
+    // Lit: the alpha is the front material's diffuse alpha (lighting.cpp), which colour
+    // material replaces by the vertex colour's when it tracks the diffuse colour.
+    const LightingState& l = s_.lighting;
+    const bool tracksDiffuse =
+        l.colorMaterial && l.colorMaterialFace != GL_BACK &&
+        (l.colorMaterialMode == GL_DIFFUSE || l.colorMaterialMode == GL_AMBIENT_AND_DIFFUSE);
+    if (!tracksDiffuse || c) {
+        const float a = tracksDiffuse ? c->w : l.front.diffuse.w;
+        out = {0, 3, vec4(0, 0, 0, std::clamp(a, 0.0f, 1.0f))};
+        return true;
+    }
+    out = {0, 4, vec4(0, 0, 0, 1)};
+    return true;
+}
+
 void FixedFunctionProgram::vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const {
     const vec4 p = in.attrib[attrib::Position].fetch(index);
     out.gl_Position = s_.clipFromObject * p;

@@ -7,6 +7,8 @@
 // texture coordinate 3.
 #pragma once
 
+#include <optional>
+
 #include "gl/lighting.h"
 #include "gl/texture.h"
 #include "math/mat.h"
@@ -29,6 +31,9 @@ struct FixedFunctionState {
     bool alphaTest = false;
     CompareFunc alphaFunc = CompareFunc::Always;
     float alphaRef = 0.0f;  ///< clamped to [0, 1]
+    /// The draw's colour attribute when it has no array (the current colour, the same for every
+    /// vertex): lets directColor() report constants instead of interpolated varyings.
+    std::optional<vec4> constantColor;
 };
 
 class FixedFunctionProgram final : public Program {
@@ -40,13 +45,10 @@ class FixedFunctionProgram final : public Program {
     void fragment(FragmentQuad& quad) const override;
     bool mayDiscard() const override { return s_.alphaTest; }
     bool readsFragCoord() const override { return false; }  // fog uses a varying
-    /// The primary colour alone: no texture, colour sum, fog, alpha test or back colour.
-    bool directColor(DirectColor& out) const override {
-        if (texCoord_ >= 0 || secondary_ || fogCoord_ >= 0 || s_.alphaTest || twoSided_)
-            return false;
-        out = {0, 4, vec4(0, 0, 0, 1)};
-        return true;
-    }
+    /// The primary colour alone: no texture, colour sum, fog, alpha test or back colour. A
+    /// component that is the same at every vertex is reported as a constant (see directColor in
+    /// fixed_function.cpp).
+    bool directColor(DirectColor& out) const override;
 
   private:
     FixedFunctionState s_;

@@ -296,8 +296,8 @@ void Renderer::emitTriangle(const float* const (&v)[3], const PostVertex* const 
         const float* const tv[3] = {poly.v[0], poly.v[1], poly.v[2]};
         TriangleSetup t;
         bool triCcw;
-        const PixelRect everywhere{-(1 << 30), -(1 << 30), 1 << 30, 1 << 30};
-        if (setupTriangle(tw, tv, provoking, everywhere, t, triCcw))
+        // Its edges are drawn even where the triangle covers no pixel centre.
+        if (setupTriangle(tw, tv, provoking, b.clip, t, triCcw, SetupFor::Plane))
             offset = polygonOffset(t, st.polygonOffset, b.frag.framebuffer->depthFormat());
     }
     if (mode == PolygonMode::Line) {

@@ -84,7 +84,9 @@ bool edgeIncludesCentres(int64_t dx, int64_t dy) {
 static_assert(2.0 * (2.0 * GuardBandPixels * double(SubPixelScale)) < 2147483648.0);
 
 bool setupTriangle(const WindowVertex (&w)[3], const float* const (&vertex)[3],
-                   const float* provoking, const PixelRect& clip, TriangleSetup& t, bool& ccw) {
+                   const float* provoking, const PixelRect& clip, TriangleSetup& t, bool& ccw,
+                   SetupFor purpose) {
+    const bool raster = purpose == SetupFor::Raster;
     for (const WindowVertex& v : w)
         if (!snappable(v)) return false;
     int64_t X[3], Y[3];
@@ -106,7 +108,7 @@ bool setupTriangle(const WindowVertex (&w)[3], const float* const (&vertex)[3],
     const int64_t xLo = std::min({X[0], X[1], X[2]}), xHi = std::max({X[0], X[1], X[2]});
     const int64_t yLo = std::min({Y[0], Y[1], Y[2]}), yHi = std::max({Y[0], Y[1], Y[2]});
     t.bounds = intersect(centresIn(xLo, xHi, yLo, yHi), clip);
-    if (t.bounds.empty()) return false;
+    if (raster && t.bounds.empty()) return false;
     int64_t x[3], y[3];
     for (int i = 0; i < 3; ++i) {
         x[i] = X[order[i]];
@@ -124,6 +126,28 @@ bool setupTriangle(const WindowVertex (&w)[3], const float* const (&vertex)[3],
         t.b[i] = int32_t(b);
         t.c[i] = -(a * x[j] + b * y[j]);
         t.bias[i] = edgeIncludesCentres(x[k] - x[j], y[k] - y[j]) ? 0 : -1;
+    }
+    // A triangle with one or two candidate centres often covers neither (on the bench's 1M
+    // sphere, 54% of them at 640x480 and 15% at 1920x1080). Those centres get the kernel's
+    // exact test here (E_i + bias_i >= 0 in integers), so that a triangle that covers nothing
+    // is dropped before it is stored, binned and rasterized; the image is the same, since the
+    // kernel would find no coverage within these bounds either. Measured in instructions per
+    // frame (cachegrind): -9% at 640x480, +0.4% at 1920x1080; testing up to four centres cost
+    // more than it saved at 1920x1080 (+0.9%).
+    const int nx = t.bounds.x1 - t.bounds.x0 + 1, ny = t.bounds.y1 - t.bounds.y0 + 1;
+    if (raster && nx * ny <= 2) {
+        // E_i >= 0 for every i exactly when (E_0 | E_1 | E_2) >= 0. The second centre, if
+        // any, is one pixel right (nx == 2) or up (ny == 2).
+        const int64_t cx = int64_t(t.bounds.x0) * SubPixelScale + SubPixelScale / 2;
+        const int64_t cy = int64_t(t.bounds.y0) * SubPixelScale + SubPixelScale / 2;
+        int64_t first = 0, second = 0;
+        for (int i = 0; i < 3; ++i) {
+            const int64_t e = int64_t(t.a[i]) * cx + int64_t(t.b[i]) * cy + t.c[i] + t.bias[i];
+            const int64_t step = (nx == 2 ? int64_t(t.a[i]) : int64_t(t.b[i])) * SubPixelScale;
+            first |= e;
+            second |= e + step;
+        }
+        if (first < 0 && (nx * ny == 1 || second < 0)) return false;
     }
     t.invArea2 = 1.0 / double(area2);
     t.provoking = provoking;

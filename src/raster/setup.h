@@ -86,11 +86,16 @@ struct PointSetup {
 /// edges include their centres; right and top edges do not.
 bool edgeIncludesCentres(int64_t dx, int64_t dy);
 
+/// What a triangle is set up for: rasterization, or only its edge functions and depth plane
+/// (polygon offset for a triangle drawn as lines or points, whatever pixels it covers).
+enum class SetupFor : uint8_t { Raster, Plane };
+
 /// Sets up triangle (v0, v1, v2) given in window coordinates; returns false when it has zero
-/// area or misses `clip`. `ccw` tells the caller the original winding (for culling).
+/// area, and for Raster also when it covers no pixel centre within `clip` (out.bounds). `ccw`
+/// tells the caller the original winding (for culling).
 bool setupTriangle(const WindowVertex (&w)[3], const float* const (&vertex)[3],
-                   const float* provoking, const PixelRect& clip, TriangleSetup& out,
-                   bool& ccw);
+                   const float* provoking, const PixelRect& clip, TriangleSetup& out, bool& ccw,
+                   SetupFor purpose = SetupFor::Raster);
 
 /// Polygon offset for a triangle (GL 4.6 §14.6.5): factor * max(|dz/dx|, |dz/dy|) +
 /// units * r, r from the depth format. Uses the snapped positions and window depths.

@@ -37,6 +37,52 @@ TEST(FixedFunctionDirectColor, GivesTheFragmentStagesPixels) {
     direct_check::expectSamePixels(gl::FixedFunctionProgram(s), mesh, "lit, colour material");
 }
 
+// A colour without an array (the current glColor) is the same at every vertex: what is
+// constant across the draw is reported as constants, with fragment()'s pixels.
+TEST(FixedFunctionDirectColor, ConstantComponentsAreReportedAsConstants) {
+    direct_check::Mesh mesh;
+    const vec4 current(0.3f, 1.4f, -0.2f, 0.6f);  // clamped per §2.14.6
+    mesh.attribs.attrib[attrib::Color] = AttribArray{.constant = current};
+    gl::FixedFunctionState s = baseState();
+    s.constantColor = current;
+    DirectColor d;
+    ASSERT_TRUE(gl::FixedFunctionProgram(s).directColor(d));
+    EXPECT_EQ(d.count, 0) << "unlit: the clamped current colour";
+    EXPECT_EQ(d.constant, vec4(0.3f, 1.0f, 0.0f, 0.6f));
+    direct_check::expectSamePixels(gl::FixedFunctionProgram(s), mesh, "unlit, current colour");
+    s.flat = true;
+    direct_check::expectSamePixels(gl::FixedFunctionProgram(s), mesh, "unlit, flat, current");
+    s.flat = false;
+
+    // Lit: alpha is the material's diffuse alpha, or the colour's when colour material tracks
+    // the diffuse colour.
+    s.lighting.enabled = true;
+    s.lighting.lights[0].enabled = true;
+    s.lighting.lights[0].position = vec4(1.0f, 2.0f, 0.5f, 1.0f);
+    s.lighting.front.diffuse = vec4(0.8f, 0.7f, 0.6f, 0.45f);
+    ASSERT_TRUE(gl::FixedFunctionProgram(s).directColor(d));
+    EXPECT_EQ(d.count, 3);
+    EXPECT_EQ(d.constant.w, 0.45f);
+    direct_check::expectSamePixels(gl::FixedFunctionProgram(s), mesh, "lit, material alpha");
+    s.lighting.colorMaterial = true;  // GL_AMBIENT_AND_DIFFUSE, both faces
+    ASSERT_TRUE(gl::FixedFunctionProgram(s).directColor(d));
+    EXPECT_EQ(d.count, 3);
+    EXPECT_EQ(d.constant.w, 0.6f);
+    direct_check::expectSamePixels(gl::FixedFunctionProgram(s), mesh, "lit, colour alpha");
+    s.lighting.colorMaterialMode = GL_SPECULAR;  // the diffuse alpha stays the material's
+    ASSERT_TRUE(gl::FixedFunctionProgram(s).directColor(d));
+    EXPECT_EQ(d.constant.w, 0.45f);
+    direct_check::expectSamePixels(gl::FixedFunctionProgram(s), mesh, "lit, specular tracked");
+
+    // With a colour array the colour material's alpha varies: interpolated.
+    const direct_check::Mesh arrays;
+    s.constantColor.reset();
+    s.lighting.colorMaterialMode = GL_DIFFUSE;
+    ASSERT_TRUE(gl::FixedFunctionProgram(s).directColor(d));
+    EXPECT_EQ(d.count, 4);
+    direct_check::expectSamePixels(gl::FixedFunctionProgram(s), arrays, "lit, colour array");
+}
+
 TEST(FixedFunctionDirectColor, DeclinedWhenTheFragmentStageDoesMore) {
     DirectColor d;
     gl::FixedFunctionState s = baseState();

@@ -238,6 +238,43 @@ TEST(PolygonMode, LineModeDrawsTheTriangleEdges) {
     EXPECT_EQ(h.lit(), (std::set<std::pair<int, int>>{{5, 5}, {50, 5}, {5, 50}}));
 }
 
+// Polygon offset in line mode applies to a triangle that covers no pixel centre: its edges are
+// drawn all the same. The sliver lies between two rows of centres, on a plane of the same depth
+// that depth test LESS lets the edges through only when the offset pulls them nearer.
+TEST(PolygonMode, LineModeOffsetOfATriangleThatCoversNoCentre) {
+    Framebuffer fb = std::move(Framebuffer::create(S, S, DepthFormat::D24S8).value());
+    Renderer r;
+    ClipSpaceProgram prog;
+    auto draw = [&](const std::vector<dvec2>& window, const PipelineState& st, vec4 color) {
+        std::vector<vec4> pos;
+        for (const dvec2& p : window) pos.push_back(harness::ndcFromWindow(View, p.x, p.y, 0.5));
+        prog.color = color;
+        DrawCall dc;
+        dc.count = uint32_t(pos.size());
+        EXPECT_TRUE(r.draw(fb, st, prog, harness::makeAttribs(pos), dc).ok());
+    };
+    const std::vector<dvec2> plane = {{0, 0}, {S, 0}, {S, S}, {0, 0}, {S, S}, {0, S}};
+    const std::vector<dvec2> sliver = {{3.6, 20.6}, {40.4, 20.9}, {3.6, 21.2}};
+    PipelineState st = harness::fullViewport(fb);
+    st.depthTest = true;
+    st.depthFunc = CompareFunc::Less;
+    PipelineState lines = st;
+    lines.polygonModeFront = lines.polygonModeBack = PolygonMode::Line;
+    auto whitePixels = [&](const PipelineState& edges) {
+        fb.clearColor(vec4(0, 0, 0, 1));
+        fb.clearDepth(1.0);
+        draw(plane, st, vec4(0, 0, 1, 1));
+        draw(sliver, edges, vec4(1, 1, 1, 1));
+        int n = 0;
+        for (int y = 0; y < S; ++y)
+            for (int x = 0; x < S; ++x) n += fb.color(x, y)[0] == 255 ? 1 : 0;
+        return n;
+    };
+    EXPECT_EQ(whitePixels(lines), 0) << "at the plane's depth, LESS fails";
+    lines.polygonOffset = {.factor = 0.0f, .units = -8.0f, .line = true};
+    EXPECT_GT(whitePixels(lines), 30) << "pulled nearer by the offset, the edges are drawn";
+}
+
 TEST(PolygonMode, FrontAndBackModesFollowFacing) {
     LineHarness h;
     const std::vector<dvec2> ccw = {{5.5, 5.5}, {30.5, 5.5}, {5.5, 30.5}};

@@ -200,8 +200,9 @@ TEST_F(SimdBuilds, SelectionFollowsSupport) {
     EXPECT_EQ(simdTarget(), SimdTarget::Scalar);
     EXPECT_STREQ(simdTargetName(SimdTarget::Avx2), "avx2");
     EXPECT_STREQ(simdTargetName(SimdTarget::Avx512), "avx512");
-    if (simdTargetSupported(SimdTarget::Avx512))
+    if (simdTargetSupported(SimdTarget::Avx512)) {
         EXPECT_TRUE(simdTargetSupported(SimdTarget::Avx2)) << "avx512 runs the AVX2 kernel";
+    }
     if (!simdTargetSupported(SimdTarget::Avx2)) {
         EXPECT_FALSE(setSimdTarget(SimdTarget::Avx2));
         EXPECT_EQ(simdTarget(), SimdTarget::Scalar) << "an unsupported build leaves the choice";
