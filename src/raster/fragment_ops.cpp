@@ -18,6 +18,12 @@ FragmentContext FragmentContext::make(const PipelineState& s, const Program& p, 
     c.direct = p.directColor(c.directColor) && c.directColor.count >= 0 &&
                c.directColor.count <= 4 && c.directColor.first >= 0 &&
                c.directColor.first + c.directColor.count <= c.layout.count;
+    for (int k = 0; k < 4; ++k)
+        c.directPacked |= uint32_t(floatToUnorm8(c.directColor.constant[k])) << (8 * k);
+    for (int v = 0; v < c.layout.count && v < MaxVaryings; ++v) {
+        c.smoothVaryings |= c.layout.interpolation[size_t(v)] == Interpolation::Smooth;
+        c.linearVaryings |= c.layout.interpolation[size_t(v)] == Interpolation::NoPerspective;
+    }
     c.blend = s.blend.enabled;
     c.colorWriteAll = s.colorWrite[0] && s.colorWrite[1] && s.colorWrite[2] && s.colorWrite[3];
     c.colorWriteAny = s.colorWrite[0] || s.colorWrite[1] || s.colorWrite[2] || s.colorWrite[3];

@@ -24,6 +24,10 @@ struct FragmentContext {
     bool readsFragCoord = true;  ///< program->readsFragCoord()
     bool direct = false;         ///< program->directColor(directColor)
     DirectColor directColor;
+    uint32_t directPacked = 0;  ///< directColor.constant as RGBA8 bytes (floatToUnorm8)
+    /// Whether any varying of the layout is Smooth / NoPerspective (the interpolation weights
+    /// a triangle needs, known before its vertices are read).
+    bool smoothVaryings = false, linearVaryings = false;
     bool blend = false;
     bool colorWriteAll = true;
     bool colorWriteAny = true;

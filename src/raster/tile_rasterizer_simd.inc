@@ -101,13 +101,17 @@ SGL_SIMD_INLINE void storeRows(U4 x, void* r0, void* r1) {
 
 // How each varying of a triangle is interpolated: v0 + w1 (v1 - v0) + w2 (v2 - v0) with
 // perspective (Smooth) or screen-space (NoPerspective) weights, or the provoking vertex's value.
+// The vertex values are read (prepare) at the first quad that passes the depth test: a
+// triangle hidden in this tile, or covering nothing in it, never touches its vertex records.
 struct VaryingPlan {
     int count = 0;
-    bool persp = false, linear = false;
+    bool ready = false;
     Interpolation mode[MaxVaryings];
     float base[MaxVaryings], d1[MaxVaryings], d2[MaxVaryings];
 
-    void prepare(const VaryingLayout& layout, const TriangleSetup& t) {
+    SGL_SIMD_INLINE void prepareOnce(const VaryingLayout& layout, const TriangleSetup& t) {
+        if (ready) return;
+        ready = true;
         count = layout.count;
         for (int v = 0; v < count; ++v) {
             const int k = ShadedVertices::VaryingOffset + v;
@@ -117,8 +121,6 @@ struct VaryingPlan {
                 d1[v] = d2[v] = 0.0f;
                 continue;
             }
-            persp |= mode[v] == Interpolation::Smooth;
-            linear |= mode[v] == Interpolation::NoPerspective;
             base[v] = t.vertex[0][k];
             d1[v] = t.vertex[1][k] - t.vertex[0][k];
             d2[v] = t.vertex[2][k] - t.vertex[0][k];
@@ -156,12 +158,6 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
     // A program that is a DirectColor (shader.h) is evaluated here, without fragment().
     const bool direct = fast && ctx.direct;
     const DirectColor& dc = ctx.directColor;
-    U4 directConstant = U4::splat(0);
-    if (direct) {
-        const F4 ch[4] = {F4::splat(dc.constant.x), F4::splat(dc.constant.y),
-                          F4::splat(dc.constant.z), F4::splat(dc.constant.w)};
-        directConstant = packChannels(ch);
-    }
 
     // Depth and colour writes of the lanes in `mask`. A quad inside `rect` (`block`: the tile
     // this thread owns, within the framebuffer) is read, merged by lane and written back as two
@@ -199,8 +195,8 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
     };
 
     VaryingPlan plan;
-    plan.prepare(ctx.layout, t);
-    const bool needQ = plan.persp || ctx.readsFragCoord || !fast;
+    const bool persp = ctx.smoothVaryings, linear = ctx.linearVaryings;
+    const bool needQ = persp || ctx.readsFragCoord || !fast;
     // Quads for fragment() on the fast path are shaded in batches of up to MaxQuadBatch
     // (Program::fragmentQuads): they are of one triangle, so they do not overlap, and writing
     // each after its batch is shaded gives the pixels of shading and writing one at a time.
@@ -331,19 +327,20 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
                 // (Not needed without smooth varyings or gl_FragCoord: a constant colour.)
                 D4 q = D4::splat(0.0);
                 if (needQ) q = e0 * invArea2 * w0 + l1 * w1 + l2 * w2;
+                plan.prepareOnce(ctx.layout, t);
                 F4 p1 = F4::splat(0.0f), p2 = p1, s1 = p1, s2 = p1;
-                if (plan.persp) {
+                if (persp) {
                     p1 = convert<float>(l1 * w1 / q);
                     p2 = convert<float>(l2 * w2 / q);
                 }
-                if (plan.linear) {
+                if (linear) {
                     s1 = convert<float>(l1);
                     s2 = convert<float>(l2);
                 }
                 // The colour of a DirectColor program, computed here; then the same writes as
                 // after fragment() below.
                 if (direct) {
-                    U4 packed = directConstant;
+                    U4 packed = U4::splat(ctx.directPacked);
                     if (dc.count > 0) {
                         F4 ch[4];
                         for (int c = 0; c < 4; ++c)
