@@ -31,6 +31,7 @@ softgl_add_test(softgl_raster_test
           raster/bad_input_test.cpp
           raster/state_test.cpp
           raster/threads_test.cpp
+          raster/coarse_depth_test.cpp
           raster/simd_test.cpp
           raster/direct_color_test.cpp
           raster/vertex_processor_test.cpp

@@ -30,9 +30,16 @@ constexpr size_t ChunkPrimitives = 1 << 10;
 
 }  // namespace
 
+/// No depth bound known for a tile (a real bound is a key; keys are below 2^32 - 1, the
+/// largest D32F key for depth 1 being 0x3f800000).
+constexpr uint32_t NoDepthBound = UINT32_MAX;
+
 struct Renderer::Batch {
     const PipelineState* state;
     FragmentContext frag;
+    /// Coarse depth rejection: a triangle whose nearest possible depth key fails the LESS or
+    /// LEQUAL test against every key its tile holds is skipped in that tile.
+    bool depthReject;
     ClipPlanes planes;
     WindowTransform window;
     PixelRect clip;
@@ -121,6 +128,11 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
     b.varyings = layout.count;
     b.deferAll = state.painterSort;
     b.lineWidth = state.lineWidth;
+    // The fragments' depth is the rasterizer's (no gl_FragDepth) and a failed test has no
+    // other effect, so a triangle whose every fragment fails may be skipped.
+    b.depthReject =
+        b.frag.depthTest && !b.frag.writesDepth &&
+        (state.depthFunc == CompareFunc::Less || state.depthFunc == CompareFunc::LessEqual);
 
     // Clip outcodes and window coordinates once per shaded vertex, not once per primitive
     // that uses it (a mesh vertex is shared by about six triangles); the window coordinates
@@ -181,7 +193,11 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
             k.binner.resize(fb.width(), fb.height());
             binChunk(k, b.deferAll);
         });
-        rasterizeChunks(b, count, stats);
+        if (begin == 0 && b.depthReject) {
+            const Binner& bins = chunks_[0]->binner;
+            tileDepthBound_.assign(size_t(bins.tilesX()) * size_t(bins.tilesY()), NoDepthBound);
+        }
+        rasterizeChunks(b, count, stats, end < n);
         begin = end;
     }
 
@@ -376,6 +392,33 @@ void Renderer::binChunk(Chunk& k, bool painterSort) {
 
 namespace {
 
+// True when every fragment of `t` fails depth test LESS (LEQUAL when `lessEqual`) against a
+// tile whose keys are all at most `bound`. The kernel's depth z0 + l1 (z1 - z0) + l2 (z2 - z0)
+// (plus offset, clamped) is a convex combination of the vertex depths for covered fragments,
+// up to a few double roundings, far below one key step: its key is at least key(min z) - 1.
+bool hiddenBehind(const TriangleSetup& t, uint32_t bound, bool lessEqual, DepthFormat fmt) {
+    if (!std::isfinite(t.z[0] + t.z[1] + t.z[2] + t.depthOffset)) return false;
+    const int64_t nearest =
+        int64_t(depthToKey(fmt, std::min({t.z[0], t.z[1], t.z[2]}) + t.depthOffset)) - 1;
+    return lessEqual ? nearest > int64_t(bound) : nearest >= int64_t(bound);
+}
+
+// The largest depth key in `r`, or NoDepthBound as soon as a row holds the key of depth 1 (the
+// usual clear value, behind which nothing can hide): a tile the mesh does not cover yet is
+// given up on at its first such row instead of read whole.
+uint32_t depthBound(const Framebuffer& fb, const PixelRect& r) {
+    const uint32_t far = depthToKey(fb.depthFormat(), 1.0);
+    uint32_t m = 0;
+    for (int y = r.y0; y <= r.y1; ++y) {
+        const uint32_t* row = fb.depthKeys() + size_t(y) * size_t(fb.width());
+        uint32_t rowMax = 0;
+        for (int x = r.x0; x <= r.x1; ++x) rowMax = std::max(rowMax, row[x]);
+        if (rowMax >= far) return NoDepthBound;
+        m = std::max(m, rowMax);
+    }
+    return m;
+}
+
 void prefetchTile(Framebuffer& fb, const PixelRect& r) {
     const bool depth = fb.depthFormat() != DepthFormat::None;
     for (int y = r.y0; y <= r.y1; ++y) {
@@ -394,7 +437,7 @@ void prefetchTile(Framebuffer& fb, const PixelRect& r) {
 
 }  // namespace
 
-void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats) {
+void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool moreBatches) {
     // Rasterize tile by tile: each tile replays the chunks in order and each chunk's commands
     // in submission order. Tiles never share pixels and the fragment stage only reads shared
     // state, so the tiles run on the pool's threads in any order with the same result as one
@@ -402,7 +445,7 @@ void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats) {
     const Binner& layout = chunks_[0]->binner;
     const int tilesX = layout.tilesX();
     const uint32_t tiles = uint32_t(tilesX) * uint32_t(layout.tilesY());
-    std::atomic<uint64_t> fragments{0};
+    std::atomic<uint64_t> fragments{0}, hiddenInTile{0};
     ThreadPool& pool = pool_ ? *pool_ : ThreadPool::shared();
     pool.parallelFor(tiles, [&](uint32_t t) {
         const int tx = int(t % uint32_t(tilesX)), ty = int(t / uint32_t(tilesX));
@@ -415,6 +458,14 @@ void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats) {
         // a 1920-pixel buffer is four lines of colour and four of depth, 7.5 KiB apart).
         prefetchTile(*b.frag.framebuffer, rect);
         uint64_t written = 0;
+        // Coarse depth rejection (issue #5): the tile's keys were all at most `bound` when its
+        // last visit in this draw ended, and only this visit writes them since. On a closed
+        // mesh drawn without culling, about half of the triangles lie behind what earlier
+        // batches drew.
+        const uint32_t bound = b.depthReject ? tileDepthBound_[t] : NoDepthBound;
+        const bool lessEqual = b.state->depthFunc == CompareFunc::LessEqual;
+        const DepthFormat fmt = b.frag.framebuffer->depthFormat();
+        uint64_t hidden = 0;
         for (uint32_t ci = 0; ci < n; ++ci) {
             const Chunk& k = *chunks_[ci];
             const std::vector<uint32_t>& cmds = k.binner.tile(tx, ty);
@@ -437,6 +488,11 @@ void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats) {
                 }
                 switch (commandKind(c)) {
                     case CommandKind::Triangle:
+                        if (bound != NoDepthBound &&
+                            hiddenBehind(k.triangles[i], bound, lessEqual, fmt)) {
+                            ++hidden;
+                            break;
+                        }
                         written += uint64_t(rasterizeTriangle(b.frag, k.triangles[i], rect));
                         break;
                     case CommandKind::Line:
@@ -448,9 +504,14 @@ void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats) {
                 }
             }
         }
+        // The bound for the next batch, read while the tile is in cache.
+        if (b.depthReject && moreBatches)
+            tileDepthBound_[t] = depthBound(*b.frag.framebuffer, rect);
         fragments.fetch_add(written, std::memory_order_relaxed);
+        if (hidden) hiddenInTile.fetch_add(hidden, std::memory_order_relaxed);
     });
     stats.fragments += fragments.load();
+    stats.hiddenInTile += hiddenInTile.load();
     for (uint32_t ci = 0; ci < n; ++ci) {
         const DrawStats& s = chunks_[ci]->stats;
         stats.invalid += s.invalid;

@@ -38,6 +38,9 @@ struct DrawStats {
     uint64_t culled = 0;         ///< by face culling or zero area
     uint64_t clippedAway = 0;    ///< wholly outside the clip volume
     uint64_t fragments = 0;      ///< written (passed every test)
+    /// Tiles in which a triangle was skipped whole because it lies behind everything the tile
+    /// held (coarse depth rejection; the image is the same as without it).
+    uint64_t hiddenInTile = 0;
 };
 
 class Renderer {
@@ -86,8 +89,9 @@ private:
     void emitPoint(const float* v, double depthOffset, bool frontFacing, Batch& batch, Chunk& k);
     /// Bins a chunk's commands (painter's mode sorts them farthest first before).
     void binChunk(Chunk& k, bool painterSort);
-    /// Rasterizes chunks [0, n) tile by tile on the pool, then sums their statistics.
-    void rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats);
+    /// Rasterizes chunks [0, n) tile by tile on the pool, then sums their statistics. When
+    /// `moreBatches`, each visited tile's depth bound is updated for the draw's next batch.
+    void rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool moreBatches);
 
     ThreadPool* pool_ = nullptr;
     ShadedVertices shaded_;
@@ -95,6 +99,9 @@ private:
     std::vector<uint32_t> elements_;
     std::vector<AssembledPrimitive> primitives_;
     std::vector<std::unique_ptr<Chunk>> chunks_;
+    /// Per tile, during one draw: the largest depth key the tile held at the end of its last
+    /// visit, or NoDepthBound (coarse depth rejection, pipeline.cpp).
+    std::vector<uint32_t> tileDepthBound_;
 };
 
 }  // namespace sgl

@@ -50,21 +50,19 @@ bool snappable(const WindowVertex& v) {
     return std::abs(v.x) <= 2.0 * GuardBandPixels && std::abs(v.y) <= 2.0 * GuardBandPixels;
 }
 
-int64_t floorDiv(int64_t a, int64_t b) {
-    int64_t q = a / b;
-    if ((a % b != 0) && ((a < 0) != (b < 0))) --q;
-    return q;
-}
-
 PixelRect centresIn(int64_t xLo, int64_t xHi, int64_t yLo, int64_t yHi) {
     // Pixel i has its centre at i * S + S/2: covered range is ceil((lo - S/2) / S) ..
-    // floor((hi - S/2) / S).
+    // floor((hi - S/2) / S). S is a power of two, so floor(v / S) is the arithmetic shift
+    // v >> log2(S) (C++20 defines >> of a negative value as floor division by 2^n), and
+    // ceil(v / S) = -floor(-v / S).
+    static_assert((SubPixelScale & (SubPixelScale - 1)) == 0);
+    constexpr int Shift = __builtin_ctzll(uint64_t(SubPixelScale));
     const int64_t h = SubPixelScale / 2;
     PixelRect r;
-    r.x0 = int(-floorDiv(-(xLo - h), SubPixelScale));
-    r.x1 = int(floorDiv(xHi - h, SubPixelScale));
-    r.y0 = int(-floorDiv(-(yLo - h), SubPixelScale));
-    r.y1 = int(floorDiv(yHi - h, SubPixelScale));
+    r.x0 = int(-((h - xLo) >> Shift));
+    r.x1 = int((xHi - h) >> Shift);
+    r.y0 = int(-((h - yLo) >> Shift));
+    r.y1 = int((yHi - h) >> Shift);
     return r;
 }
 
