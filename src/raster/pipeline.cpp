@@ -393,13 +393,20 @@ void Renderer::binChunk(Chunk& k, bool painterSort) {
 namespace {
 
 // True when every fragment of `t` fails depth test LESS (LEQUAL when `lessEqual`) against a
-// tile whose keys are all at most `bound`. The kernel's depth z0 + l1 (z1 - z0) + l2 (z2 - z0)
-// (plus offset, clamped) is a convex combination of the vertex depths for covered fragments,
-// up to a few double roundings, far below one key step: its key is at least key(min z) - 1.
+// tile whose keys are all at most `bound`. For a covered fragment the kernel's depth
+// z0 + l1 (z1 - z0) + l2 (z2 - z0) + offset is a convex combination of the vertex depths plus
+// the offset, up to about ten roundings (each at most 2^-52 relative, the weights' included)
+// of terms no larger than S = |z0| + |z1| + |z2| + |offset|: within 2^-48 S of the exact
+// value. Clamping and depthToKey are monotonic, so no fragment's key is below the key of the
+// smallest vertex depth plus offset minus 2^-40 S, 256 times that error (D32F keys included,
+// whose steps near 0 are far finer than the fixed-point formats'); one key less still.
 bool hiddenBehind(const TriangleSetup& t, uint32_t bound, bool lessEqual, DepthFormat fmt) {
-    if (!std::isfinite(t.z[0] + t.z[1] + t.z[2] + t.depthOffset)) return false;
-    const int64_t nearest =
-        int64_t(depthToKey(fmt, std::min({t.z[0], t.z[1], t.z[2]}) + t.depthOffset)) - 1;
+    const double scale =
+        std::abs(t.z[0]) + std::abs(t.z[1]) + std::abs(t.z[2]) + std::abs(t.depthOffset);
+    if (!std::isfinite(scale)) return false;
+    const double margin = std::ldexp(scale, -40);
+    const double nearestZ = std::min({t.z[0], t.z[1], t.z[2]}) + t.depthOffset - margin;
+    const int64_t nearest = int64_t(depthToKey(fmt, nearestZ)) - 1;
     return lessEqual ? nearest > int64_t(bound) : nearest >= int64_t(bound);
 }
 
