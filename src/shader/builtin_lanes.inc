@@ -2,9 +2,10 @@
 // The built-in fragment stages that are worth widening, compiled once per instruction-set build
 // (builtin_lanes_vector, _avx2 and _avx512.cpp define SGL_SIMD_NS and include this file;
 // builtin_programs.cpp picks one per util/simd_target.h). A stage runs on N lanes at once: one
-// quad (N = 4) or, where the build has 512-bit registers, up to four quads of a primitive
-// (N = 16) in one pass, which shares the long divide/square-root chains of the formula between
-// them (issue #5: 3.4x the quads per second of one quad at a time on the bench's CPU).
+// quad (N = 4), two quads of a primitive (N = 8) where the build has 256-bit registers, four
+// (N = 16) where it has 512-bit ones, in one pass that shares the long divide/square-root
+// chains of the formula between them (issue #5, BM_Shade: 2.6x with AVX2 and 3.3x with
+// AVX-512 the quads per second of one quad at a time at the baseline ISA).
 //
 // Every lane sees the IEEE operations of the one-fragment formula in the same order (no fused
 // multiply-add: -ffp-contract=off; no approximate reciprocal), whatever N is, so every build

@@ -3,6 +3,8 @@
 // colour sum, alpha test or two-sided lighting): the rasterizer's inline colour gives the
 // pixels of fixed function's fragment stage, unlit and lit (direct_color_check.h); with any of
 // those features it declines.
+#include <string>
+
 #include "direct_color_check.h"
 #include "gl/fixed_function.h"
 
@@ -17,18 +19,29 @@ gl::FixedFunctionState baseState() {
     return s;
 }
 
+// `s` smooth and flat (glShadeModel) give fragment()'s pixels.
+void expectSmoothAndFlat(gl::FixedFunctionState s, const direct_check::Mesh& mesh,
+                         const std::string& what) {
+    s.flat = false;
+    direct_check::expectSamePixels(gl::FixedFunctionProgram(s), mesh, what.c_str());
+    s.flat = true;
+    direct_check::expectSamePixels(gl::FixedFunctionProgram(s), mesh, (what + ", flat").c_str());
+}
+
+// Lighting on with light 0 at eye-space (1, 2, 0.5).
+void lightOne(gl::FixedFunctionState& s) {
+    s.lighting.enabled = true;
+    s.lighting.lights[0].enabled = true;
+    s.lighting.lights[0].position = vec4(1.0f, 2.0f, 0.5f, 1.0f);
+}
+
 TEST(FixedFunctionDirectColor, GivesTheFragmentStagesPixels) {
     const direct_check::Mesh mesh;
     gl::FixedFunctionState s = baseState();
-    direct_check::expectSamePixels(gl::FixedFunctionProgram(s), mesh, "unlit");
-    s.flat = true;
-    direct_check::expectSamePixels(gl::FixedFunctionProgram(s), mesh, "unlit, flat");
-    s.flat = false;
-    s.lighting.enabled = true;
-    s.lighting.lights[0].enabled = true;
+    expectSmoothAndFlat(s, mesh, "unlit");
+    lightOne(s);
     s.lighting.lights[0].diffuse = vec4(0.9f, 0.8f, 0.7f, 1.0f);
     s.lighting.lights[0].specular = vec4(1.0f, 1.0f, 1.0f, 1.0f);
-    s.lighting.lights[0].position = vec4(1.0f, 2.0f, 0.5f, 1.0f);
     s.lighting.lights[0].attenuation[2] = 0.1f;
     s.lighting.front.specular = vec4(0.5f, 0.5f, 0.5f, 1.0f);
     s.lighting.front.shininess = 20.0f;
@@ -49,16 +62,11 @@ TEST(FixedFunctionDirectColor, ConstantComponentsAreReportedAsConstants) {
     ASSERT_TRUE(gl::FixedFunctionProgram(s).directColor(d));
     EXPECT_EQ(d.count, 0) << "unlit: the clamped current colour";
     EXPECT_EQ(d.constant, vec4(0.3f, 1.0f, 0.0f, 0.6f));
-    direct_check::expectSamePixels(gl::FixedFunctionProgram(s), mesh, "unlit, current colour");
-    s.flat = true;
-    direct_check::expectSamePixels(gl::FixedFunctionProgram(s), mesh, "unlit, flat, current");
-    s.flat = false;
+    expectSmoothAndFlat(s, mesh, "unlit, current colour");
 
     // Lit: alpha is the material's diffuse alpha, or the colour's when colour material tracks
     // the diffuse colour.
-    s.lighting.enabled = true;
-    s.lighting.lights[0].enabled = true;
-    s.lighting.lights[0].position = vec4(1.0f, 2.0f, 0.5f, 1.0f);
+    lightOne(s);
     s.lighting.front.diffuse = vec4(0.8f, 0.7f, 0.6f, 0.45f);
     ASSERT_TRUE(gl::FixedFunctionProgram(s).directColor(d));
     EXPECT_EQ(d.count, 3);
