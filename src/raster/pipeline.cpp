@@ -229,7 +229,8 @@ void Renderer::setupPrimitive(const AssembledPrimitive& p, int nv, bool vertexEd
         const PostVertex* const post[3] = {&post_[p.v[0]], &post_[p.v[1]], &post_[p.v[2]]};
         emitTriangle(tri, post, pv, edges, b, k);
     } else if (nv == 2) {
-        emitLine(v[0], v[1], pv, b.lineWidth, 0.0, true, b, k);
+        const PostVertex* const post[2] = {&post_[p.v[0]], &post_[p.v[1]]};
+        emitLine(v[0], v[1], pv, b.lineWidth, 0.0, true, b, k, post);
     } else {
         emitPoint(v[0], 0.0, true, b, k);
     }
@@ -327,14 +328,25 @@ void Renderer::emitTriangle(const float* const (&v)[3], const PostVertex* const 
 }
 
 void Renderer::emitLine(const float* a, const float* c, const float* provoking, float width,
-                        double depthOffset, bool frontFacing, Batch& b, Chunk& k) {
-    const float* e0;
-    const float* e1;
-    if (!clipLine(b.planes, a, c, b.varyings, k.arena, e0, e1)) {
-        ++k.stats.clippedAway;
-        return;
+                        double depthOffset, bool frontFacing, Batch& b, Chunk& k,
+                        const PostVertex* const* post) {
+    const float* e0 = a;
+    const float* e1 = c;
+    WindowVertex w[2];
+    if (post && (post[0]->code | post[1]->code) == 0) {
+        // Both ends inside every plane (the outcodes are clipLine's tests): clipLine would keep
+        // the segment whole, and the window coordinates are the ends' records.
+        for (int i = 0; i < 2; ++i) w[i] = {post[i]->x, post[i]->y, post[i]->z, post[i]->invW};
+    } else {
+        // Both outside one plane: clipLine's first test would reject it.
+        if ((post && (post[0]->code & post[1]->code)) ||
+            !clipLine(b.planes, a, c, b.varyings, k.arena, e0, e1)) {
+            ++k.stats.clippedAway;
+            return;
+        }
+        w[0] = b.window.apply(e0);
+        w[1] = b.window.apply(e1);
     }
-    const WindowVertex w[2] = {b.window.apply(e0), b.window.apply(e1)};
     const float* const ends[2] = {e0, e1};
     LineSetup l;
     if (!setupLine(w, ends, provoking, width, b.clip, l)) return;

@@ -84,8 +84,10 @@ private:
                         Chunk& k);
     void emitTriangle(const float* const (&v)[3], const PostVertex* const (&post)[3],
                       const float* provoking, uint8_t edges, Batch& b, Chunk& k);
+    /// `post`: the ends' records when a and b are shaded vertices (not clipped or made).
     void emitLine(const float* a, const float* b, const float* provoking, float width,
-                  double depthOffset, bool frontFacing, Batch& batch, Chunk& k);
+                  double depthOffset, bool frontFacing, Batch& batch, Chunk& k,
+                  const PostVertex* const* post = nullptr);
     void emitPoint(const float* v, double depthOffset, bool frontFacing, Batch& batch, Chunk& k);
     /// Bins a chunk's commands (painter's mode sorts them farthest first before).
     void binChunk(Chunk& k, bool painterSort);

@@ -453,6 +453,51 @@ TEST(Clipping, LinesCrossingTheNearPlaneStayOnTheirVisiblePart) {
     EXPECT_GT(drawnLines, 150);
 }
 
+// Lines take the front end's outcodes: both ends inside is drawn unclipped, both outside one
+// plane is rejected without clipLine, and anything else goes to clipLine, which also rejects a
+// segment that passes outside the volume between two planes.
+TEST(Clipping, LineOutcodesAcceptRejectOrClip) {
+    Framebuffer fb = std::move(Framebuffer::create(W, H, DepthFormat::D24S8).value());
+    Renderer renderer;
+    const PipelineState st = harness::fullViewport(fb);
+    ClipSpaceProgram prog;
+    auto draw = [&](vec4 a, vec4 b) {
+        fb.clearColor(vec4(0, 0, 0, 0));
+        const std::vector<vec4> pos = {a, b};
+        DrawCall dc;
+        dc.topology = Topology::Lines;
+        dc.count = 2;
+        const Result<DrawStats> r = renderer.draw(fb, st, prog, harness::makeAttribs(pos), dc);
+        EXPECT_TRUE(r.ok());
+        return r.ok() ? *r : DrawStats{};
+    };
+    auto lit = [&] {
+        int n = 0;
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) n += fb.color(x, y)[0] != 0 ? 1 : 0;
+        return n;
+    };
+    // Inside: from x = -0.5 to 0.5 in NDC, a horizontal line of W / 2 pixels.
+    DrawStats s = draw(vec4(-0.5f, 0.1f, 0.0f, 1.0f), vec4(0.5f, 0.1f, 0.0f, 1.0f));
+    EXPECT_EQ(s.clippedAway, 0u);
+    EXPECT_NEAR(lit(), W / 2, 1);
+    // Both beyond the far plane (x and y are clipped only at the guard band, far off screen).
+    s = draw(vec4(-0.5f, 0.1f, 2.0f, 1.0f), vec4(0.5f, 0.1f, 1.5f, 1.0f));
+    EXPECT_EQ(s.clippedAway, 1u);
+    EXPECT_EQ(lit(), 0);
+    // One end beyond the far plane, the other beyond the right guard band (x = 1000 w): inside
+    // the far plane only where x >= 667 w, past the guard band (about 410 w at this width), so
+    // no part is inside both.
+    s = draw(vec4(0.0f, 0.1f, 1.2f, 1.0f), vec4(1000.0f, 0.1f, 0.9f, 1.0f));
+    EXPECT_EQ(s.clippedAway, 1u);
+    EXPECT_EQ(lit(), 0);
+    // One end beyond the far plane, the other inside: clipped to its visible part.
+    s = draw(vec4(-0.5f, 0.1f, 1.2f, 1.0f), vec4(0.5f, 0.1f, 0.8f, 1.0f));
+    EXPECT_EQ(s.clippedAway, 0u);
+    EXPECT_GT(lit(), 10);
+    EXPECT_LT(lit(), W / 2);
+}
+
 TEST(Clipping, LineToAHugeEndpointDrawsItsVisiblePart) {
     // b + lambda a for lambda >= 0 is the segment from b to k a for any k > 0 large enough:
     // with a behind the eye (w < 0) the visible part ends where w reaches 0, at lambda = 1,
