@@ -2,8 +2,10 @@
 #include "raster/binner.h"
 
 #include <algorithm>
+#include <cstdint>
 
 #include "raster/limits.h"
+#include "util/prefetch.h"
 
 namespace sgl {
 
@@ -28,7 +30,12 @@ void Binner::bin(uint32_t command, const PixelRect& b) {
     const int ty1 = std::min(tilesY_ - 1, b.y1 >> TileSizeLog2);
     for (int ty = ty0; ty <= ty1; ++ty)
         for (int tx = tx0; tx <= tx1; ++tx) {
-            tiles_[size_t(ty) * size_t(tilesX_) + size_t(tx)].push_back(command);
+            std::vector<uint32_t>& bin = tiles_[size_t(ty) * size_t(tilesX_) + size_t(tx)];
+            // The rasterizing threads read this bin in the last batch: its next line is
+            // requested for writing ahead, so the store need not wait for their copies.
+            prefetchForWrite(reinterpret_cast<const void*>(
+                reinterpret_cast<uintptr_t>(bin.data() + bin.size()) + CacheLine));
+            bin.push_back(command);
             ++binned_;
         }
 }

@@ -11,6 +11,7 @@
 #include "math/vec.h"
 #include "raster/depth_format.h"
 #include "raster/state.h"
+#include "util/aligned.h"
 #include "util/error.h"
 #include "util/image.h"
 
@@ -63,12 +64,12 @@ private:
 
     int width_ = 0, height_ = 0;
     DepthFormat depthFormat_ = DepthFormat::None;
-    std::vector<uint8_t> ownedColor_;
+    AlignedVector<uint8_t> ownedColor_;
     uint8_t* colorBase_ = nullptr;
     ptrdiff_t rowBytes_ = 0;
     bool yUp_ = true;
-    std::vector<uint32_t> depth_;
-    std::vector<uint8_t> stencil_;  ///< D24S8 only
+    AlignedVector<uint32_t> depth_;
+    AlignedVector<uint8_t> stencil_;  ///< D24S8 only
 };
 
 /// float colour in [0, 1] to unorm8, rounding to nearest (GL 4.6 §2.3.5.1: round(c * 255)),

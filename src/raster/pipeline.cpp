@@ -11,6 +11,7 @@
 #include "raster/fragment_ops.h"
 #include "raster/limits.h"
 #include "raster/tile_rasterizer.h"
+#include "util/prefetch.h"
 #include "util/string_printf.h"
 
 namespace sgl {
@@ -27,6 +28,15 @@ constexpr size_t BatchPrimitives = 1 << 13;
 constexpr size_t PostAhead = 8;
 /// Assembled primitives per front-end work item: 8 per batch, enough to balance 2-8 threads.
 constexpr size_t ChunkPrimitives = 1 << 10;
+/// How far ahead of the next write a chunk's set-up triangles (and the shaded slots' post
+/// records) are requested for writing, in records.
+constexpr size_t WriteAhead = 16;
+
+/// The address `bytes` past `p`, for a prefetch only: it may lie past the end of the buffer
+/// (a prefetch never faults), so it is formed as an integer.
+inline const void* bytesAhead(const void* p, size_t bytes) {
+    return reinterpret_cast<const void*>(reinterpret_cast<uintptr_t>(p) + bytes);
+}
 
 }  // namespace
 
@@ -143,6 +153,9 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
     pool.parallelFor((slots + SlotChunk - 1) / SlotChunk, [&](uint32_t c) {
         const uint32_t end = std::min(slots, (c + 1) * SlotChunk);
         for (uint32_t i = c * SlotChunk; i < end; ++i) {
+            // The front end's threads read these records last frame: requested for writing
+            // ahead, the store does not wait for their copies to be given up (~250 ns).
+            prefetchForWrite(bytesAhead(&post_[i], WriteAhead * sizeof(PostVertex)));
             const float* v = shaded_.at(i);
             PostVertex& p = post_[i];
             p.code = shaded_.valid[i] ? b.planes.outcode(v) : PostVertex::InvalidVertex;
@@ -188,6 +201,13 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
                     for (int j = 0; j < nv; ++j)
                         if (ahead.v[j] < slots) __builtin_prefetch(&post_[ahead.v[j]]);
                 }
+                // The set-up records are read by every thread that rasterizes their tiles;
+                // written over in the next batch, their lines are requested for writing ahead
+                // (without PREFETCHW the other core's copies cost each thread about half its
+                // front-end speed on two cores).
+                const TriangleSetup* out = k.triangles.data() + k.triangles.size();
+                for (size_t o = 0; o < sizeof(TriangleSetup); o += CacheLine)
+                    prefetchForWrite(bytesAhead(out, WriteAhead * sizeof(TriangleSetup) + o));
                 setupPrimitive(primitives_[i], nv, vertexEdgeFlags, b, k);
             }
             k.binner.resize(fb.width(), fb.height());
@@ -443,13 +463,13 @@ void prefetchTile(Framebuffer& fb, const PixelRect& r) {
     for (int y = r.y0; y <= r.y1; ++y) {
         const uint8_t* c0 = fb.color(r.x0, y);
         const uint8_t* c1 = fb.color(r.x1, y) + 3;
-        for (const uint8_t* p = c0; p <= c1; p += 64) __builtin_prefetch(p, 1);
-        __builtin_prefetch(c1, 1);
+        for (const uint8_t* p = c0; p <= c1; p += 64) prefetchForWrite(p);
+        prefetchForWrite(c1);
         if (depth) {
             const uint32_t* d0 = fb.depthKeys() + size_t(y) * size_t(fb.width()) + size_t(r.x0);
             const uint32_t* d1 = d0 + (r.x1 - r.x0);
-            for (const uint32_t* p = d0; p <= d1; p += 16) __builtin_prefetch(p, 1);
-            __builtin_prefetch(d1, 1);
+            for (const uint32_t* p = d0; p <= d1; p += 16) prefetchForWrite(p);
+            prefetchForWrite(d1);
         }
     }
 }

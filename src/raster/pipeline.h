@@ -61,8 +61,10 @@ private:
     /// One work item of the parallel front end: the set-up primitives of a run of
     /// consecutive assembled primitives, their commands in submission order, the clipped
     /// vertices they point into, their own tile bins and statistics. Chunks are replayed in
-    /// order within each tile, so the result is that of one sequential pass.
-    struct Chunk {
+    /// order within each tile, so the result is that of one sequential pass. Chunks run on
+    /// different threads and their vectors' ends change per primitive, so no two share a cache
+    /// line (128: the pair of lines that x86 cores prefetch together).
+    struct alignas(128) Chunk {
         std::vector<TriangleSetup> triangles;
         std::vector<LineSetup> lines;
         std::vector<PointSetup> points;

@@ -9,6 +9,8 @@
 #include <limits>
 #include <unordered_map>
 
+#include "util/prefetch.h"
+
 namespace sgl {
 
 namespace {
@@ -57,6 +59,8 @@ namespace {
 /// Vertices per parallel work item: large enough that scheduling costs nothing next to the
 /// shading, small enough to balance two to eight threads on a draw of a few thousand.
 constexpr uint32_t ShadeChunk = 2048;
+/// How many slots ahead of the one being shaded its output is requested for writing.
+constexpr uint32_t ShadeAhead = 8;
 
 /// Shades slots [0, count) from vertex indices index(slot) on the pool's threads. Each slot
 /// is written by one thread only, so the result does not depend on the thread count.
@@ -69,6 +73,13 @@ uint32_t shadeSlots(const Program& program, const VertexAttribs& in, uint32_t co
         uint32_t unwritten = 0;
         const uint32_t end = std::min(count, (c + 1) * ShadeChunk);
         for (uint32_t slot = c * ShadeChunk; slot < end; ++slot) {
+            // Other threads read these records last frame: requested for writing ahead, the
+            // stores do not wait for those cores to give up their copies.
+            if (slot + ShadeAhead < end) {
+                const float* next = out.at(slot + ShadeAhead);
+                prefetchForWrite(next);
+                prefetchForWrite(next + out.stride - 1);
+            }
             const Shaded r = shadeOne(program, in, index(slot), varyingCount, out.at(slot));
             out.valid[slot] = r == Shaded::Ok ? 1 : 0;
             unwritten += r == Shaded::Unwritten ? 1 : 0;

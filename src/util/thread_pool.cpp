@@ -7,8 +7,9 @@
 
 namespace sgl {
 
-ThreadPool::ThreadPool(int threads) {
-    for (int i = 1; i < std::max(threads, 1); ++i) workers_.emplace_back([this] { workerLoop(); });
+ThreadPool::ThreadPool(int threads) : cursors_(new Cursor[size_t(std::max(threads, 1))]) {
+    for (int i = 1; i < std::max(threads, 1); ++i)
+        workers_.emplace_back([this, i] { workerLoop(i); });
 }
 
 namespace {
@@ -48,14 +49,23 @@ ThreadPool::~ThreadPool() {
     for (std::thread& t : workers_) t.join();
 }
 
-void ThreadPool::runJob() {
-    // Indices are handed out one at a time: tiles differ a lot in cost.
-    for (uint32_t i = next_.fetch_add(1, std::memory_order_relaxed); i < count_;
-         i = next_.fetch_add(1, std::memory_order_relaxed))
-        (*job_)(i);
+void ThreadPool::runJob(int self) {
+    // Index i belongs to thread i % threads: a thread first runs its own indices in order,
+    // then takes what is left of the others' (tiles differ a lot in cost). Each thread's
+    // cursor counts the indices of that thread handed out, so each index runs once.
+    const uint64_t t = uint64_t(threads());
+    for (uint64_t k = 0; k < t; ++k) {
+        const uint64_t owner = (uint64_t(self) + k) % t;
+        std::atomic<uint32_t>& next = cursors_[owner].next;
+        for (;;) {
+            const uint64_t i = owner + t * next.fetch_add(1, std::memory_order_relaxed);
+            if (i >= count_) break;
+            (*job_)(uint32_t(i));
+        }
+    }
 }
 
-void ThreadPool::workerLoop() {
+void ThreadPool::workerLoop(int self) {
     uint64_t seen = 0;
     for (;;) {
         // The job's fields are read after taking m_, under which parallelFor wrote them.
@@ -67,7 +77,7 @@ void ThreadPool::workerLoop() {
             if (stop_.load()) return;
             seen = generation_.load();
         }
-        runJob();
+        runJob(self);
         if (running_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
             std::lock_guard<std::mutex> lock(m_);
             done_.notify_one();
@@ -86,12 +96,12 @@ void ThreadPool::parallelFor(uint32_t n, const std::function<void(uint32_t)>& fn
         std::lock_guard<std::mutex> lock(m_);
         job_ = &fn;
         count_ = n;
-        next_.store(0, std::memory_order_relaxed);
+        for (int i = 0; i < threads(); ++i) cursors_[i].next.store(0, std::memory_order_relaxed);
         running_.store(int(workers_.size()));
         generation_.fetch_add(1, std::memory_order_release);
     }
     wake_.notify_all();
-    runJob();
+    runJob(0);
     if (!spinFor([&] { return running_.load(std::memory_order_acquire) == 0; })) {
         std::unique_lock<std::mutex> lock(m_);
         done_.wait(lock, [&] { return running_.load() == 0; });

@@ -3,7 +3,10 @@
 // runs a job for every index of a range on the calling thread plus the workers and returns
 // when all are done. The same code path serves 1 and N threads: with one thread the caller
 // runs every index itself, in order. Jobs write disjoint data (tiles never share pixels), so
-// results do not depend on the thread count or on which thread ran which index.
+// results do not depend on the thread count or on which thread ran which index. Index i
+// belongs to thread i % threads(), which runs its own first and then helps the others: the
+// same tile or front-end chunk goes to the same core from one job to the next, so its memory
+// does not move between caches (a line takes ~250 ns between the development machine's cores).
 //
 // A draw calls parallelFor a few dozen times (per batch: set-up, then tiles), so waking a
 // sleeping worker (a futex, then the scheduler: tens of microseconds on a VM) would cost more
@@ -15,6 +18,7 @@
 #include <condition_variable>
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -42,8 +46,8 @@ class ThreadPool {
     static int defaultThreads();
 
   private:
-    void workerLoop();
-    void runJob();
+    void workerLoop(int self);
+    void runJob(int self);
 
     std::vector<std::thread> workers_;
     std::mutex busy_;  ///< held by the caller of parallelFor while the workers run its job
@@ -51,7 +55,13 @@ class ThreadPool {
     std::condition_variable wake_, done_;
     const std::function<void(uint32_t)>* job_ = nullptr;
     uint32_t count_ = 0;
-    std::atomic<uint32_t> next_{0};
+    /// Per thread (the caller is 0): how many of its own indices (self, self + threads, ...)
+    /// have been handed out. One cache line each, so handing out does not move a line that
+    /// another thread is using.
+    struct alignas(64) Cursor {
+        std::atomic<uint32_t> next{0};
+    };
+    std::unique_ptr<Cursor[]> cursors_;
     std::atomic<int> running_{0};          ///< workers still inside the current job
     std::atomic<uint64_t> generation_{0};  ///< bumped per job so each worker joins each job once
     std::atomic<bool> stop_{false};

@@ -103,13 +103,20 @@ TEST(Threads, ImagesAreIdenticalForEveryThreadCount) {
     }
 }
 
+// Each thread owns the indices i with i % threads == its number and takes the others' when
+// done: every index still runs once, for ranges shorter than the pool and ragged ones too.
 TEST(Threads, ParallelForRunsEachIndexOnce) {
     for (int threads : {1, 2, 5}) {
         ThreadPool pool(threads);
-        std::vector<std::atomic<int>> hits(1000);
-        for (int round = 0; round < 20; ++round)
-            pool.parallelFor(1000, [&](uint32_t i) { hits[i].fetch_add(1); });
-        for (const auto& h : hits) EXPECT_EQ(h.load(), 20);
+        for (uint32_t n : {2u, 3u, 7u, 1000u}) {
+            std::vector<std::atomic<int>> hits(n);
+            for (int round = 0; round < 20; ++round)
+                pool.parallelFor(n, [&](uint32_t i) {
+                    ASSERT_LT(i, n);
+                    hits[i].fetch_add(1);
+                });
+            for (const auto& h : hits) EXPECT_EQ(h.load(), 20) << threads << " threads, n " << n;
+        }
         pool.parallelFor(0, [&](uint32_t) { ADD_FAILURE() << "no index in an empty range"; });
     }
 }

@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: MIT
+// Cache prefetch hints (issue #5).
+#pragma once
+
+#include <cstddef>
+
+namespace sgl {
+
+/// Bytes of a cache line on the CPUs softgl targets (x86-64, AArch64).
+constexpr size_t CacheLine = 64;
+
+/// Requests the cache line holding `p` for reading.
+inline void prefetchForRead(const void* p) { __builtin_prefetch(p, 0); }
+
+/// Requests the cache line holding `p` in a state that can be written (x86 PREFETCHW), so a
+/// later store does not wait for other cores to give up their copies. GCC's
+/// __builtin_prefetch(p, 1) is a read prefetch unless the whole build enables PRFCHW; the
+/// instruction exists on every x86-64 CPU softgl runs on (AMD since K8, Intel since
+/// Broadwell; older Intel cores execute it as a no-op), so it is issued directly.
+inline void prefetchForWrite(const void* p) {
+#if defined(__x86_64__) || defined(__i386__)
+    asm volatile("prefetchw %0" : : "m"(*static_cast<const char*>(p)));
+#else
+    __builtin_prefetch(p, 1);
+#endif
+}
+
+}  // namespace sgl
