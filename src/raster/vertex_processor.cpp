@@ -62,11 +62,13 @@ constexpr uint32_t ShadeChunk = 2048;
 /// How many slots ahead of the one being shaded its output is requested for writing.
 constexpr uint32_t ShadeAhead = 8;
 
-/// Shades slots [0, count) from vertex indices index(slot) on the pool's threads. Each slot
-/// is written by one thread only, so the result does not depend on the thread count.
+/// Shades slots [0, count) from vertex indices index(slot) on the pool's threads; with `used`,
+/// only the slots marked there (the others are left invalid and unwritten). Each slot is
+/// written by one thread only, so the result does not depend on the thread count.
 template <typename IndexOf>
 uint32_t shadeSlots(const Program& program, const VertexAttribs& in, uint32_t count,
-                    int varyingCount, ShadedVertices& out, ThreadPool& pool, IndexOf index) {
+                    int varyingCount, ShadedVertices& out, ThreadPool& pool, IndexOf index,
+                    const uint8_t* used = nullptr) {
     std::atomic<uint32_t> bad{0};
     const uint32_t chunks = (count + ShadeChunk - 1) / ShadeChunk;
     pool.parallelFor(chunks, [&](uint32_t c) {
@@ -79,6 +81,10 @@ uint32_t shadeSlots(const Program& program, const VertexAttribs& in, uint32_t co
                 const float* next = out.at(slot + ShadeAhead);
                 prefetchForWrite(next);
                 prefetchForWrite(next + out.stride - 1);
+            }
+            if (used && !used[slot]) {
+                out.valid[slot] = 0;
+                continue;
             }
             const Shaded r = shadeOne(program, in, index(slot), varyingCount, out.at(slot));
             out.valid[slot] = r == Shaded::Ok ? 1 : 0;
@@ -117,33 +123,42 @@ uint32_t indexAt(const void* p, size_t i) {
     return uint32_t(v);
 }
 
-/// Gives each in-range index of the stream a slot in order of first use: slots[i] is the slot
-/// of element i, or OutOfRangeSlot. `find(index)` returns the slot cell of an index.
-template <typename T, typename Find>
-void assignSlots(const void* indices, size_t first, uint32_t count, uint32_t vertexCount,
-                 std::vector<uint32_t>& slots, std::vector<uint32_t>& vertexOfSlot, Find find) {
-    constexpr uint32_t Unset = OutOfRangeSlot;
-    for (uint32_t i = 0; i < count; ++i) {
-        const uint32_t index = indexAt<T>(indices, first + i);
-        if (index >= vertexCount) {
-            slots[i] = OutOfRangeSlot;
-            continue;
+/// Element indices per parallel work item of the dense numbering.
+constexpr uint32_t ElementChunk = 1 << 14;
+
+/// The dense numbering, in parallel: slots[i] = index - lo (OutOfRangeSlot past the arrays),
+/// and used[slot] = 1 for every slot some element names. Two threads may mark the same slot;
+/// they store the same value, and a slot already marked is not stored again, so a line that
+/// both read stays shared.
+template <typename T>
+void markDense(const void* indices, size_t first, uint32_t count, uint32_t vertexCount, uint32_t lo,
+               std::vector<uint32_t>& slots, std::vector<uint8_t>& used, ThreadPool& pool) {
+    pool.parallelFor((count + ElementChunk - 1) / ElementChunk, [&](uint32_t c) {
+        const uint32_t end = std::min(count, (c + 1) * ElementChunk);
+        for (uint32_t i = c * ElementChunk; i < end; ++i) {
+            const uint32_t index = indexAt<T>(indices, first + i);
+            if (index >= vertexCount) {
+                slots[i] = OutOfRangeSlot;
+                continue;
+            }
+            const uint32_t slot = index - lo;
+            slots[i] = slot;
+            std::atomic_ref<uint8_t> mark(used[slot]);
+            if (!mark.load(std::memory_order_relaxed)) mark.store(1, std::memory_order_relaxed);
         }
-        uint32_t& slot = find(index);
-        if (slot == Unset) {
-            slot = uint32_t(vertexOfSlot.size());
-            vertexOfSlot.push_back(index);
-        }
-        slots[i] = slot;
-    }
+    });
 }
 
+/// Numbers the vertices the stream names and shades them (see shadeIndexStream).
 template <typename T>
-void assignSlots(const void* indices, size_t first, uint32_t count, uint32_t vertexCount,
-                 std::vector<uint32_t>& slots, ShadedVertices& out) {
-    // A dense table over the index range when it is compact (the usual case: the whole vertex
-    // array, or a part of it found by a first pass), a hash map otherwise, so sparse indices
-    // into a large array cost memory proportional to the draw.
+uint32_t shadeStream(const Program& program, const VertexAttribs& in, const void* indices,
+                     size_t first, uint32_t count, int varyingCount, std::vector<uint32_t>& slots,
+                     ShadedVertices& out, ThreadPool& pool) {
+    // Dense numbering over the index range when it is compact (the usual case: the whole
+    // vertex array, or a part of it found by a first pass); otherwise slots in order of first
+    // use from a hash map, so sparse indices into a large array cost memory proportional to
+    // the draw.
+    const uint32_t vertexCount = in.vertexCount;
     const uint64_t limit = 4 * uint64_t(count) + 1024;
     uint32_t lo = 0, hi = vertexCount ? vertexCount - 1 : 0;
     if (vertexCount > limit) {
@@ -157,20 +172,41 @@ void assignSlots(const void* indices, size_t first, uint32_t count, uint32_t ver
         }
         if (lo > hi) lo = hi = 0;  // no index in range
     }
-    out.vertexOfSlot.clear();
+    uint32_t n = 0;
+    const uint8_t* used = nullptr;
     if (uint64_t(hi) - lo + 1 <= limit) {
-        std::vector<uint32_t>& table = out.slotTable;
-        table.assign(size_t(hi - lo) + 1, OutOfRangeSlot);
-        uint32_t* const t = table.data() - lo;
-        assignSlots<T>(indices, first, count, vertexCount, slots, out.vertexOfSlot,
-                       [t](uint32_t index) -> uint32_t& { return t[index]; });
+        n = vertexCount ? hi - lo + 1 : 0;
+        out.used.assign(n, 0);
+        markDense<T>(indices, first, count, vertexCount, lo, slots, out.used, pool);
+        used = out.used.data();
     } else {
+        out.vertexOfSlot.clear();
         std::unordered_map<uint32_t, uint32_t> map;
-        assignSlots<T>(indices, first, count, vertexCount, slots, out.vertexOfSlot,
-                       [&map](uint32_t index) -> uint32_t& {
-                           return map.try_emplace(index, OutOfRangeSlot).first->second;
-                       });
+        for (uint32_t i = 0; i < count; ++i) {
+            const uint32_t index = indexAt<T>(indices, first + i);
+            if (index >= vertexCount) {
+                slots[i] = OutOfRangeSlot;
+                continue;
+            }
+            auto [it, inserted] = map.try_emplace(index, uint32_t(out.vertexOfSlot.size()));
+            if (inserted) out.vertexOfSlot.push_back(index);
+            slots[i] = it->second;
+        }
+        n = uint32_t(out.vertexOfSlot.size());
+        lo = 0;
     }
+    // Slots not named by any element are neither shaded nor read, so their records are not
+    // cleared either.
+    out.data.resize(size_t(n) * size_t(out.stride));
+    out.valid.resize(n);
+    const std::vector<uint32_t>& vertexOfSlot = out.vertexOfSlot;
+    auto indexOf = [&](uint32_t slot) { return used ? lo + slot : vertexOfSlot[slot]; };
+    const uint32_t bad = shadeSlots(program, in, n, varyingCount, out, pool, indexOf, used);
+    if (hasEdgeFlags(in)) {
+        out.edge.resize(n);
+        for (uint32_t s = 0; s < n; ++s) out.edge[s] = edgeFlagOf(in, indexOf(s));
+    }
+    return bad;
 }
 
 }  // namespace
@@ -179,35 +215,21 @@ uint32_t shadeIndexStream(const Program& program, const VertexAttribs& in, Index
                           const void* indices, size_t first, uint32_t count, int varyingCount,
                           std::vector<uint32_t>& slots, ShadedVertices& out, ThreadPool& pool) {
     out.stride = ShadedVertices::VaryingOffset + varyingCount;
-    out.data.clear();
-    out.valid.clear();
     out.edge.clear();
     slots.resize(count);
-    // Pass 1 (sequential, one read of the indices): slots in order of first use.
     switch (type) {
         case IndexType::UInt8:
-            assignSlots<uint8_t>(indices, first, count, in.vertexCount, slots, out);
-            break;
+            return shadeStream<uint8_t>(program, in, indices, first, count, varyingCount, slots,
+                                        out, pool);
         case IndexType::UInt16:
-            assignSlots<uint16_t>(indices, first, count, in.vertexCount, slots, out);
-            break;
+            return shadeStream<uint16_t>(program, in, indices, first, count, varyingCount, slots,
+                                         out, pool);
         case IndexType::UInt32:
         case IndexType::None:
-            assignSlots<uint32_t>(indices, first, count, in.vertexCount, slots, out);
             break;
     }
-    // Pass 2 (parallel): shade the unique vertices.
-    const std::vector<uint32_t>& vertexOfSlot = out.vertexOfSlot;
-    const uint32_t n = uint32_t(vertexOfSlot.size());
-    out.data.resize(size_t(n) * size_t(out.stride));
-    out.valid.assign(n, 0);
-    const uint32_t bad = shadeSlots(program, in, n, varyingCount, out, pool,
-                                    [&](uint32_t slot) { return vertexOfSlot[slot]; });
-    if (hasEdgeFlags(in)) {
-        out.edge.resize(n);
-        for (uint32_t s = 0; s < n; ++s) out.edge[s] = edgeFlagOf(in, vertexOfSlot[s]);
-    }
-    return bad;
+    return shadeStream<uint32_t>(program, in, indices, first, count, varyingCount, slots, out,
+                                 pool);
 }
 
 }  // namespace sgl

@@ -25,7 +25,8 @@ struct ShadedVertices {
     std::vector<uint8_t> edge;
     /// Working memory of shadeIndexStream, kept between draws so that a large draw does
     /// not allocate (and page-fault) its tables again every frame.
-    std::vector<uint32_t> slotTable, vertexOfSlot;
+    std::vector<uint8_t> used;           ///< dense numbering: slot named by some element
+    std::vector<uint32_t> vertexOfSlot;  ///< hash-map numbering: the vertex of each slot
 
     const float* at(uint32_t slot) const { return data.data() + size_t(slot) * size_t(stride); }
     float* at(uint32_t slot) { return data.data() + size_t(slot) * size_t(stride); }
@@ -42,8 +43,13 @@ uint32_t shadeVertexRange(const Program& program, const VertexAttribs& in, uint3
 constexpr uint32_t OutOfRangeSlot = 0xffffffffu;
 
 /// Shades the vertices named by elements [first, first + count) of the index array `indices`
-/// of `type` (None reads 32-bit indices), each unique vertex once, in slots numbered in order
-/// of first use; slots[i] is element i's slot, or OutOfRangeSlot when its index is out of range.
+/// of `type` (None reads 32-bit indices), each unique vertex once, on the pool's threads;
+/// slots[i] is element i's slot, or OutOfRangeSlot when its index is out of range. When the
+/// in-range indices span at most 4 * count + 1024 vertices (always when the arrays are that
+/// small), a vertex's slot is its index minus the smallest index of that span (0 when the
+/// arrays are that small), so numbering is parallel too and slots no element names are left
+/// invalid and unshaded; otherwise slots are numbered in order of first use (one sequential
+/// pass through a hash map), so memory stays proportional to the draw.
 uint32_t shadeIndexStream(const Program& program, const VertexAttribs& in, IndexType type,
                           const void* indices, size_t first, uint32_t count, int varyingCount,
                           std::vector<uint32_t>& slots, ShadedVertices& out, ThreadPool& pool);
