@@ -556,7 +556,7 @@ void Context::vertex(float x, float y, float z, float w) {
     // Outside glBegin/glEnd a vertex has no effect (GL 1.5 §2.6.3: undefined; we ignore it).
     if (!primitive_) return;
     vertices_.push_back({{x, y, z, w}, color_, normal_, edgeFlag_ ? 1.0f : 0.0f, texCoord_});
-    if (vertices_.size() >= ImmediateBatchVertices) drawImmediatePart();
+    if (vertices_.size() >= immediatePartVertices_) drawImmediatePart();
 }
 
 void Context::drawImmediatePart() {

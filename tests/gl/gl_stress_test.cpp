@@ -16,6 +16,8 @@
 #include <vector>
 
 #include "gl_test_util.h"
+// After gl_test_util.h, which asks GL/gl.h for the GL 1.5 prototypes first.
+#include "gl/context.h"
 
 namespace {
 
@@ -137,12 +139,15 @@ TEST_F(GlStress, MillionVerticesInADisplayList) {
     EXPECT_FALSE(glIsList(list));
 }
 
-// A glBegin/glEnd longer than one part (Context::drawImmediatePart, 12288 vertices) gives
+// A glBegin/glEnd longer than one part (Context::drawImmediatePart) gives
 // the image of one draw: the same vertices through glDrawArrays, a single draw, must give the
 // same pixels for every primitive type, strips (carried over, winding parity kept) and fans
 // (drawn whole) included. Additive blending makes a pixel drawn twice or not at all show.
 TEST_F(GlStress, LongImmediatePrimitivesMatchOneArrayDraw) {
-    constexpr int N = 40001;  // odd, and more than three parts
+    // Parts of 12,288 vertices (the default is larger, and a test of several parts would
+    // send millions): N is odd and more than three parts.
+    sgl::gl::currentContext()->setImmediatePartVertices(12288);
+    constexpr int N = 40001;
     std::vector<GLfloat> xy, rgb;
     for (int i = 0; i < N; ++i) {
         // A zigzag band that winds around the framebuffer, with small varied triangles.
