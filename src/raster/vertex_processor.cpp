@@ -22,13 +22,16 @@ constexpr uint32_t UnwrittenBits = 0x7fc0beefu;
 
 enum class Shaded { Ok, NonFinite, Unwritten };
 
-// Runs the shader for one vertex into `dst`.
-Shaded shadeOne(const Program& program, const VertexAttribs& in, uint32_t index, int varyingCount,
-                float* dst) {
-    VertexOut out;
+// A vertex's output as the vertex stage hands it to the program: gl_Position preset to the
+// unwritten marker, the varyings it declares zero.
+void presetOutput(VertexOut& out, int varyingCount) {
     out.gl_Position = vec4(std::bit_cast<float>(UnwrittenBits));
+    out.gl_PointSize = 1.0f;
     for (int i = 0; i < varyingCount; ++i) out.varyings[i] = 0.0f;
-    program.vertex(in, index, out);
+}
+
+// Copies a shaded vertex into its record `dst` and classifies its gl_Position.
+Shaded storeOutput(const VertexOut& out, int varyingCount, float* dst) {
     dst[0] = out.gl_Position.x;
     dst[1] = out.gl_Position.y;
     dst[2] = out.gl_Position.z;
@@ -74,6 +77,22 @@ uint32_t shadeSlots(const Program& program, const VertexAttribs& in, uint32_t co
     pool.parallelFor(chunks, [&](uint32_t c) {
         uint32_t unwritten = 0;
         const uint32_t end = std::min(count, (c + 1) * ShadeChunk);
+        // The chunk's slots to shade, MaxVertexBatch at a time through Program::vertices.
+        uint32_t batchSlots[MaxVertexBatch], batchIndices[MaxVertexBatch];
+        VertexOut outs[MaxVertexBatch];
+        int pending = 0;
+        auto flush = [&] {
+            if (pending == 0) return;
+            for (int k = 0; k < pending; ++k) presetOutput(outs[k], varyingCount);
+            program.vertices(in, batchIndices, pending, outs);
+            for (int k = 0; k < pending; ++k) {
+                const uint32_t slot = batchSlots[k];
+                const Shaded r = storeOutput(outs[k], varyingCount, out.at(slot));
+                out.valid[slot] = r == Shaded::Ok ? 1 : 0;
+                unwritten += r == Shaded::Unwritten ? 1 : 0;
+            }
+            pending = 0;
+        };
         for (uint32_t slot = c * ShadeChunk; slot < end; ++slot) {
             // Other threads read these records last frame: requested for writing ahead, the
             // stores do not wait for those cores to give up their copies.
@@ -86,10 +105,11 @@ uint32_t shadeSlots(const Program& program, const VertexAttribs& in, uint32_t co
                 out.valid[slot] = 0;
                 continue;
             }
-            const Shaded r = shadeOne(program, in, index(slot), varyingCount, out.at(slot));
-            out.valid[slot] = r == Shaded::Ok ? 1 : 0;
-            unwritten += r == Shaded::Unwritten ? 1 : 0;
+            batchSlots[pending] = slot;
+            batchIndices[pending] = index(slot);
+            if (++pending == MaxVertexBatch) flush();
         }
+        flush();
         bad.fetch_add(unwritten, std::memory_order_relaxed);
     });
     return bad.load();

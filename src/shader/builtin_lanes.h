@@ -18,15 +18,35 @@ class BlinnPhongProgram;
 /// boundary (glibc's powf, within 0.82 ulp, can be one ulp off). Shininess is usually whole.
 constexpr uint32_t MaxWholeExponent = 1024;
 
-// Writes gl_FragColor of quads[0 .. count) as BlinnPhongProgram::fragment does.
+/// Which built-in vertex stage vertexLanes runs: gl_Position only (ConstantColorProgram,
+/// DepthViewProgram), GouraudLambertProgram's, or BlinnPhongProgram's.
+enum class VertexStage { Position, Lambert, Phong };
+
+/// What vertexLanes reads, as plain floats (the lane builds call no inline function of the
+/// math headers, which the linker could otherwise take from an AVX build for every caller):
+/// matrices column-major as math/mat.h stores them; component c of vertex k < MaxVertexBatch's
+/// fetched position (x, y, z, w) and normal at [c][k] (entries past `count` are padding, finite).
+struct VertexLaneInput {
+    float clipFromObject[16], eyeFromObject[16], eyeNormalFromObject[9];
+    float lightPosition[3], lightIntensity;
+    float ka[3], kd[3];
+    alignas(64) float position[4][MaxVertexBatch];
+    alignas(64) float normal[3][MaxVertexBatch];
+};
+
+// Writes gl_FragColor of quads[0 .. count) as BlinnPhongProgram::fragment does; writes
+// out[0 .. count) as the `stage` program's vertex() does.
 namespace simd_vector {
 void blinnPhongQuads(const BlinnPhongProgram& p, FragmentQuad* quads, int count);
-}
+void vertexLanes(VertexStage stage, const VertexLaneInput& in, int count, VertexOut* out);
+}  // namespace simd_vector
 namespace simd_avx2 {
 void blinnPhongQuads(const BlinnPhongProgram& p, FragmentQuad* quads, int count);
-}
+void vertexLanes(VertexStage stage, const VertexLaneInput& in, int count, VertexOut* out);
+}  // namespace simd_avx2
 namespace simd_avx512 {
 void blinnPhongQuads(const BlinnPhongProgram& p, FragmentQuad* quads, int count);
-}
+void vertexLanes(VertexStage stage, const VertexLaneInput& in, int count, VertexOut* out);
+}  // namespace simd_avx512
 
 }  // namespace sgl

@@ -199,7 +199,100 @@ SGL_SIMD_INLINE void blinnPhong(const BlinnPhongProgram& p, FragmentQuad* quads)
     }
 }
 
+template <int N>
+struct V4 {
+    F<N> x, y, z, w;
+};
+
+// Lanes first .. first + N of each of `Width` components.
+template <int N, int Width>
+SGL_SIMD_INLINE void gather(const float (*components)[MaxVertexBatch], int first, F<N>* out) {
+    for (int c = 0; c < Width; ++c) std::memcpy(&out[c], &components[c][first], sizeof(F<N>));
+}
+
+// m * v as math/mat.h computes it: r = 0, then r += m[c] * v[c] for each column c in order.
+template <int N>
+SGL_SIMD_INLINE V4<N> mul4(const float* m, const V4<N>& v) {
+    const F<N> in[4] = {v.x, v.y, v.z, v.w};
+    F<N> r[4];
+    for (int row = 0; row < 4; ++row) {
+        F<N> s = splat<N>(0.0f);
+        for (int c = 0; c < 4; ++c) s = s + splat<N>(m[4 * c + row]) * in[c];
+        r[row] = s;
+    }
+    return {r[0], r[1], r[2], r[3]};
+}
+template <int N>
+SGL_SIMD_INLINE V3<N> mul3(const float* m, const V3<N>& v) {
+    const F<N> in[3] = {v.x, v.y, v.z};
+    F<N> r[3];
+    for (int row = 0; row < 3; ++row) {
+        F<N> s = splat<N>(0.0f);
+        for (int c = 0; c < 3; ++c) s = s + splat<N>(m[3 * c + row]) * in[c];
+        r[row] = s;
+    }
+    return {r[0], r[1], r[2]};
+}
+
+// Vertices first .. first + N of the batch (builtin_programs.cpp has the one-vertex forms);
+// only those below `count` are written.
+template <int N>
+SGL_SIMD_INLINE void vertexGroup(VertexStage stage, const VertexLaneInput& u, int first,
+                                 int count, VertexOut* out) {
+    F<N> pc[4];
+    gather<N, 4>(u.position, first, pc);
+    const V4<N> p{pc[0], pc[1], pc[2], pc[3]};
+    const V4<N> clip = mul4<N>(u.clipFromObject, p);
+    F<N> v[6];
+    int varyings = 0;
+    if (stage != VertexStage::Position) {
+        const V4<N> eye = mul4<N>(u.eyeFromObject, p);
+        F<N> nc[3];
+        gather<N, 3>(u.normal, first, nc);
+        const V3<N> nEye = mul3<N>(u.eyeNormalFromObject, {nc[0], nc[1], nc[2]});
+        if (stage == VertexStage::Phong) {
+            v[0] = eye.x, v[1] = eye.y, v[2] = eye.z;
+            v[3] = nEye.x, v[4] = nEye.y, v[5] = nEye.z;
+            varyings = 6;
+        } else {
+            // ka + kd * lambert(): I * max(0, N.L) / r^2 with r^2 clamped away from 0.
+            const V3<N> n = safeNormalize<N>(nEye);
+            const V3<N> d{splat<N>(u.lightPosition[0]) - eye.x,
+                          splat<N>(u.lightPosition[1]) - eye.y,
+                          splat<N>(u.lightPosition[2]) - eye.z};
+            const F<N> r2 = maxLanes<N>(dot3(d, d), splat<N>(1e-12f));
+            const F<N> r = sqrtLanes<N>(r2);
+            const V3<N> l{d.x / r, d.y / r, d.z / r};
+            const F<N> diffuse =
+                splat<N>(u.lightIntensity) * maxLanes<N>(splat<N>(0.0f), dot3(n, l)) / r2;
+            for (int c = 0; c < 3; ++c) v[c] = splat<N>(u.ka[c]) + splat<N>(u.kd[c]) * diffuse;
+            varyings = 3;
+        }
+    }
+    for (int k = 0; k < N && first + k < count; ++k) {
+        VertexOut& o = out[first + k];
+        const float position[4] = {clip.x[k], clip.y[k], clip.z[k], clip.w[k]};
+        std::memcpy(static_cast<void*>(&o.gl_Position), position, sizeof position);
+        for (int c = 0; c < varyings; ++c) o.varyings[c] = v[c][k];
+    }
+}
+
 }  // namespace
+
+__attribute__((flatten)) void vertexLanes(VertexStage stage, const VertexLaneInput& u, int count,
+                                         VertexOut* out) {
+    // Groups of the widest lane count this build holds in a register; the last group's lanes
+    // past `count` shade the padding and are not written.
+#if defined(__AVX512F__)
+    constexpr int N = 16;
+#elif defined(__AVX__)
+    constexpr int N = 8;
+#else
+    constexpr int N = 4;
+#endif
+    static_assert(MaxVertexBatch % N == 0);
+    for (int first = 0; first < count; first += N) vertexGroup<N>(stage, u, first, count, out);
+}
 
 __attribute__((flatten)) void blinnPhongQuads(const BlinnPhongProgram& p, FragmentQuad* quads,
                                              int count) {

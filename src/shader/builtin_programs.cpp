@@ -45,7 +45,74 @@ float lambert(const PointLight& light, const vec3& pEye, const vec3& n, vec3* lD
     return light.intensity * std::max(0.0f, dot(n, l)) / r2;
 }
 
+using VertexLanesFn = void (*)(VertexStage, const VertexLaneInput&, int, VertexOut*);
+
+// The build util/simd_target.h selects (as blinnPhongBuild below).
+VertexLanesFn vertexLanesBuild() {
+    switch (simdTarget()) {
+        case SimdTarget::Scalar:
+        case SimdTarget::Vector:
+            break;
+#if SGL_HAVE_X86_BUILDS
+        case SimdTarget::Avx2:
+            return simd_avx2::vertexLanes;
+        case SimdTarget::Avx512:
+            return simd_avx512::vertexLanes;
+#else
+        case SimdTarget::Avx2:
+        case SimdTarget::Avx512:
+            break;
+#endif
+    }
+    return simd_vector::vertexLanes;
+}
+
+static_assert(sizeof(mat4) == 16 * sizeof(float) && sizeof(mat3) == 9 * sizeof(float),
+              "matrices are column-major floats");
+
+// A built-in vertex stage on a batch: the inputs fetched here (vertex k's entries past `count`
+// repeat vertex 0, so every lane computes on finite values), then the lanes of one build.
+void shadeBatch(VertexStage stage, const Transforms& xf, const PointLight* light, const vec3* ka,
+                const vec3* kd, const VertexAttribs& in, const uint32_t* indices, int count,
+                VertexOut* out) {
+    VertexLaneInput u;
+    std::memcpy(u.clipFromObject, &xf.clipFromObject, sizeof u.clipFromObject);
+    std::memcpy(u.eyeFromObject, &xf.eyeFromObject, sizeof u.eyeFromObject);
+    std::memcpy(u.eyeNormalFromObject, &xf.eyeNormalFromObject, sizeof u.eyeNormalFromObject);
+    if (light) {
+        for (int c = 0; c < 3; ++c) u.lightPosition[c] = light->positionEye[c];
+        u.lightIntensity = light->intensity;
+    }
+    if (ka && kd)
+        for (int c = 0; c < 3; ++c) u.ka[c] = (*ka)[c], u.kd[c] = (*kd)[c];
+    const AttribArray& position = in.attrib[attrib::Position];
+    const AttribArray& normal = in.attrib[attrib::Normal];
+    for (int k = 0; k < MaxVertexBatch; ++k) {
+        const uint32_t index = indices[k < count ? k : 0];
+        const vec4 p = position.fetch(index);
+        for (int c = 0; c < 4; ++c) u.position[c][k] = p[c];
+        if (stage != VertexStage::Position) {
+            const vec4 n = normal.fetch(index);
+            for (int c = 0; c < 3; ++c) u.normal[c][k] = n[c];
+        }
+    }
+    vertexLanesBuild()(stage, u, count, out);
+}
+
 }  // namespace
+
+void ConstantColorProgram::vertices(const VertexAttribs& in, const uint32_t* indices, int count,
+                                    VertexOut* out) const {
+    shadeBatch(VertexStage::Position, xf, nullptr, nullptr, nullptr, in, indices, count, out);
+}
+void GouraudLambertProgram::vertices(const VertexAttribs& in, const uint32_t* indices, int count,
+                                     VertexOut* out) const {
+    shadeBatch(VertexStage::Lambert, xf, &light, &ka, &kd, in, indices, count, out);
+}
+void BlinnPhongProgram::vertices(const VertexAttribs& in, const uint32_t* indices, int count,
+                                 VertexOut* out) const {
+    shadeBatch(VertexStage::Phong, xf, nullptr, nullptr, nullptr, in, indices, count, out);
+}
 
 void ConstantColorProgram::vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const {
     out.gl_Position = position(xf, in, index);

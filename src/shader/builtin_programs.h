@@ -44,6 +44,9 @@ public:
 
     VaryingLayout layout() const override { return {}; }
     void vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const override;
+    /// vertex() on a batch, in SIMD lanes (shader/builtin_lanes.inc), with its results.
+    void vertices(const VertexAttribs& in, const uint32_t* indices, int count,
+                  VertexOut* out) const override;
     void fragment(FragmentQuad& quad) const override;
     bool readsFragCoord() const override { return false; }
     bool directColor(DirectColor& out) const override {
@@ -78,6 +81,9 @@ public:
 
     VaryingLayout layout() const override;
     void vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const override;
+    /// vertex() on a batch, in SIMD lanes (shader/builtin_lanes.inc), with its results.
+    void vertices(const VertexAttribs& in, const uint32_t* indices, int count,
+                  VertexOut* out) const override;
     void fragment(FragmentQuad& quad) const override;
     bool readsFragCoord() const override { return false; }
     bool directColor(DirectColor& out) const override {
@@ -99,6 +105,9 @@ public:
 
     VaryingLayout layout() const override;
     void vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const override;
+    /// vertex() on a batch, in SIMD lanes (shader/builtin_lanes.inc), with its results.
+    void vertices(const VertexAttribs& in, const uint32_t* indices, int count,
+                  VertexOut* out) const override;
     void fragment(FragmentQuad& quad) const override;
     /// Up to four quads in one pass of 16 lanes where the CPU has AVX-512 (builtin_lanes.inc).
     void fragmentQuads(FragmentQuad* quads, int count) const override;

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: MIT
-// BlinnPhongProgram's fragment stage, in every SIMD build and batch size, against the formula
+// The built-in vertex stages' batches (Program::vertices, SIMD lanes) against vertex() one
+// vertex at a time, bit for bit, in every build and batch size. BlinnPhongProgram's fragment
+// stage, in every SIMD build and batch size, against the formula
 // evaluated one fragment at a time in float, with the same operations in the same order. The
 // specular lobe is the one place they may differ: for a whole shininess the shader raises to the
 // power exactly (binary powering in double, rounded once), so the reference uses the correctly
@@ -16,6 +18,7 @@
 #include <random>
 #include <vector>
 
+#include "math/transform.h"
 #include "util/simd_target.h"
 
 namespace sgl {
@@ -171,6 +174,91 @@ TEST_F(BlinnPhong, ZeroShininessIsOneAsPow) {
         EXPECT_EQ(countMismatches(0.0f, /*exactLobe=*/true, 1001, &lit, t, batch), 0)
             << simdTargetName(t) << ", batch " << batch;
     });
+}
+
+// Random vertices through a perspective camera: positions as 3- and 4-component arrays (w
+// from the array or 1), normals of every direction, some zero (safeNormalize's fallback), one
+// vertex at the light (r^2 clamped); the indices in a scattered order, shaded `batch` at a
+// time. Each output must equal vertex()'s for the same index, bit for bit.
+void checkVertexBatches(const Program& prog, const VertexAttribs& in, SimdTarget target,
+                        int batch) {
+    ASSERT_TRUE(setSimdTarget(target));
+    const int count = prog.layout().count;
+    std::vector<uint32_t> order(in.vertexCount);
+    for (uint32_t i = 0; i < in.vertexCount; ++i) order[i] = (i * 7919u) % in.vertexCount;
+    int mismatches = 0;
+    for (size_t first = 0; first < order.size(); first += size_t(batch)) {
+        const int n = int(std::min(order.size() - first, size_t(batch)));
+        VertexOut got[MaxVertexBatch], want[MaxVertexBatch];
+        for (int k = 0; k < n; ++k) {
+            for (VertexOut* o : {&got[k], &want[k]}) {
+                o->gl_Position = vec4(-7.0f);
+                for (float& v : o->varyings) v = 0.0f;
+            }
+        }
+        prog.vertices(in, &order[first], n, got);
+        for (int k = 0; k < n; ++k) prog.vertex(in, order[first + size_t(k)], want[k]);
+        for (int k = 0; k < n; ++k) {
+            const bool same =
+                std::memcmp(&got[k].gl_Position, &want[k].gl_Position, sizeof(vec4)) == 0 &&
+                std::memcmp(got[k].varyings, want[k].varyings, sizeof(float) * size_t(count)) == 0;
+            if (!same && ++mismatches <= 3)
+                ADD_FAILURE() << "vertex " << order[first + size_t(k)] << ": gl_Position "
+                              << got[k].gl_Position << " want " << want[k].gl_Position;
+        }
+    }
+    EXPECT_EQ(mismatches, 0) << simdTargetName(target) << ", batch " << batch;
+}
+
+TEST(BuiltinVertices, BatchesEqualVertexInEveryBuild) {
+    const SimdTarget saved = simdTarget();
+    std::mt19937 rng(99);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    constexpr uint32_t Count = 997;
+    std::vector<float> p3, p4, nrm;
+    const vec3 lightEye(1.5f, 2.0f, 0.5f);
+    const mat4 eyeFromObject = translate(vec3(0.1f, -0.2f, -4.0f)) *
+                               rotateRadians(0.7f, vec3(0.3f, 1.0f, 0.2f)) *
+                               scale(vec3(1.0f, 1.3f, 0.8f));
+    for (uint32_t i = 0; i < Count; ++i) {
+        vec4 p(u(rng), u(rng), u(rng), 1.0f + 0.25f * u(rng));
+        vec3 n(u(rng), u(rng), u(rng));
+        if (i % 53 == 3) n = vec3(0.0f);
+        if (i == 11) {  // at the light: r^2 is 0 before the clamp
+            const vec4 o = *inverse(eyeFromObject) * vec4(lightEye, 1.0f);
+            p = vec4(o.x / o.w, o.y / o.w, o.z / o.w, 1.0f);
+        }
+        for (int c = 0; c < 3; ++c) p3.push_back(p[c]), nrm.push_back(n[c]);
+        for (int c = 0; c < 4; ++c) p4.push_back(p[c]);
+    }
+    const Transforms xf =
+        Transforms::from(perspectiveRadians(0.8f, 1.5f, 0.1f, 100.0f), eyeFromObject);
+    ConstantColorProgram constant;
+    constant.xf = xf;
+    GouraudLambertProgram lambert;
+    lambert.xf = xf;
+    lambert.light = {lightEye, 11.0f};
+    lambert.ka = vec3(0.15f, 0.1f, 0.05f);
+    lambert.kd = vec3(0.8f, 0.7f, 0.6f);
+    BlinnPhongProgram phong;
+    phong.xf = xf;
+    for (int size : {3, 4}) {
+        VertexAttribs in;
+        in.vertexCount = Count;
+        in.attrib[attrib::Position] = {size == 3 ? p3.data() : p4.data(), AttribType::Float, size};
+        in.attrib[attrib::Normal] = {nrm.data(), AttribType::Float, 3};
+        for (SimdTarget t :
+             {SimdTarget::Scalar, SimdTarget::Vector, SimdTarget::Avx2, SimdTarget::Avx512}) {
+            if (!simdTargetSupported(t)) continue;
+            for (int batch = 1; batch <= MaxVertexBatch; ++batch) {
+                SCOPED_TRACE(testing::Message() << size << "-component positions");
+                checkVertexBatches(constant, in, t, batch);
+                checkVertexBatches(lambert, in, t, batch);
+                checkVertexBatches(phong, in, t, batch);
+            }
+        }
+    }
+    setSimdTarget(saved);
 }
 
 }  // namespace

@@ -5,6 +5,11 @@
 
 namespace sgl {
 
+void Program::vertices(const VertexAttribs& in, const uint32_t* indices, int count,
+                       VertexOut* out) const {
+    for (int k = 0; k < count; ++k) vertex(in, indices[k], out[k]);
+}
+
 void Program::fragmentQuads(FragmentQuad* quads, int count) const {
     for (int i = 0; i < count; ++i) fragment(quads[i]);
 }

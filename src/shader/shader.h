@@ -110,6 +110,8 @@ struct FragmentQuad {
 
 /// Most quads the rasterizer hands to Program::fragmentQuads at once.
 constexpr int MaxQuadBatch = 4;
+/// Most vertices the vertex stage hands to Program::vertices at once.
+constexpr int MaxVertexBatch = 16;
 
 /// The varyings a program writes: how many floats, and how each is interpolated.
 struct VaryingLayout {
@@ -144,6 +146,11 @@ public:
     virtual VaryingLayout layout() const = 0;
     /// Reads vertex `index` from `in`, writes out.gl_Position and out.varyings[0..count).
     virtual void vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const = 0;
+    /// vertex() for indices[0 .. count) into out[0 .. count), 1 <= count <= MaxVertexBatch;
+    /// each out[k] arrives as vertex() would receive it. A program may shade them together
+    /// (wider SIMD), with the results vertex() gives each. (Out of line, as fragmentQuads.)
+    virtual void vertices(const VertexAttribs& in, const uint32_t* indices, int count,
+                          VertexOut* out) const;
     /// Writes quad.gl_FragColor for the covered lanes; may clear quad.mask bits (discard).
     virtual void fragment(FragmentQuad& quad) const = 0;
     /// fragment() on each of quads[0 .. count), 1 <= count <= MaxQuadBatch: quads of one
