@@ -213,11 +213,13 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
             k.binner.resize(fb.width(), fb.height());
             binChunk(k, b.deferAll);
         });
-        if (begin == 0 && b.depthReject) {
+        // Depth bounds are kept only for a draw of several batches: the first batch starts
+        // from none, and each later one reads what the earlier ones left.
+        if (begin == 0 && b.depthReject && end < n) {
             const Binner& bins = chunks_[0]->binner;
             tileDepthBound_.assign(size_t(bins.tilesX()) * size_t(bins.tilesY()), NoDepthBound);
         }
-        rasterizeChunks(b, count, stats, end < n);
+        rasterizeChunks(b, count, stats, b.depthReject && begin > 0, b.depthReject && end < n);
         begin = end;
     }
 
@@ -476,7 +478,8 @@ void prefetchTile(Framebuffer& fb, const PixelRect& r) {
 
 }  // namespace
 
-void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool moreBatches) {
+void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool readBounds,
+                               bool writeBounds) {
     // Rasterize tile by tile: each tile replays the chunks in order and each chunk's commands
     // in submission order. Tiles never share pixels and the fragment stage only reads shared
     // state, so the tiles run on the pool's threads in any order with the same result as one
@@ -501,7 +504,7 @@ void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool more
         // last visit in this draw ended, and only this visit writes them since. On a closed
         // mesh drawn without culling, about half of the triangles lie behind what earlier
         // batches drew.
-        const uint32_t bound = b.depthReject ? tileDepthBound_[t] : NoDepthBound;
+        const uint32_t bound = readBounds ? tileDepthBound_[t] : NoDepthBound;
         const bool lessEqual = b.state->depthFunc == CompareFunc::LessEqual;
         const DepthFormat fmt = b.frag.framebuffer->depthFormat();
         uint64_t hidden = 0;
@@ -544,8 +547,7 @@ void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool more
             }
         }
         // The bound for the next batch, read while the tile is in cache.
-        if (b.depthReject && moreBatches)
-            tileDepthBound_[t] = depthBound(*b.frag.framebuffer, rect);
+        if (writeBounds) tileDepthBound_[t] = depthBound(*b.frag.framebuffer, rect);
         fragments.fetch_add(written, std::memory_order_relaxed);
         if (hidden) hiddenInTile.fetch_add(hidden, std::memory_order_relaxed);
     });

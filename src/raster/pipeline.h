@@ -93,9 +93,10 @@ private:
     void emitPoint(const float* v, double depthOffset, bool frontFacing, Batch& batch, Chunk& k);
     /// Bins a chunk's commands (painter's mode sorts them farthest first before).
     void binChunk(Chunk& k, bool painterSort);
-    /// Rasterizes chunks [0, n) tile by tile on the pool, then sums their statistics. When
-    /// `moreBatches`, each visited tile's depth bound is updated for the draw's next batch.
-    void rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool moreBatches);
+    /// Rasterizes chunks [0, n) tile by tile on the pool, then sums their statistics. With
+    /// `readBounds` a triangle behind its tile's depth bound is skipped there; with
+    /// `writeBounds` each visited tile's bound is updated for the draw's next batch.
+    void rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool readBounds, bool writeBounds);
 
     ThreadPool* pool_ = nullptr;
     ShadedVertices shaded_;

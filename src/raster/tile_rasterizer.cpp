@@ -2,10 +2,7 @@
 #include "raster/tile_rasterizer.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
-#include <cstdlib>
-#include <cstring>
 
 #include "raster/limits.h"
 #include "raster/vertex_processor.h"

@@ -200,8 +200,15 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
     // Quads for fragment() on the fast path are shaded in batches of up to MaxQuadBatch
     // (Program::fragmentQuads): they are of one triangle, so they do not overlap, and writing
     // each after its batch is shaded gives the pixels of shading and writing one at a time.
-    // `quads[0]` also serves the processQuad path, one quad at a time.
-    FragmentQuad quads[MaxQuadBatch];
+    // `quads[0]` also serves the processQuad path, one quad at a time. They are initialised
+    // at the first quad that needs them: a DirectColor draw never does, and initialising four
+    // quads (their vec4 members are zeroed) was ~half a kilobyte of stores per triangle call.
+    union QuadStore {
+        QuadStore() {}
+        FragmentQuad q[MaxQuadBatch];
+    } store;
+    FragmentQuad* const quads = store.q;
+    bool quadsReady = false;
     struct Pending {
         U4 keys, stored;
         uint32_t mask;
@@ -210,7 +217,6 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
         bool block;
     } pending[MaxQuadBatch];
     int batched = 0;
-    for (FragmentQuad& q : quads) q.gl_FrontFacing = t.frontFacing;
 
     const int qx0 = r.x0 & ~1, qy0 = r.y0 & ~1;
     // Edge k at the four lanes of the quad at (qx, qy) is E_k(qx, qy) + laneE[k]; stepping by a
@@ -351,6 +357,13 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
                     written +=
                         writeQuad(block, mask, keys, stored, pretest, packed, qx, qy, row0, row1);
                     continue;
+                }
+                if (!quadsReady) {
+                    for (int k = 0; k < MaxQuadBatch; ++k) {
+                        quads[k] = FragmentQuad{};  // trivial: starts the member's lifetime
+                        quads[k].gl_FrontFacing = t.frontFacing;
+                    }
+                    quadsReady = true;
                 }
                 FragmentQuad& quad = quads[fast ? batched : 0];
                 plan.apply(p1, p2, s1, s2, quad);

@@ -105,6 +105,44 @@ TEST(CoarseDepth, SkippingHiddenTrianglesChangesNoPixel) {
     }
 }
 
+// A tile's depth bound lives for one draw: after a draw of several batches leaves near bounds
+// everywhere and the depth buffer is cleared, the next draw through the same Renderer, of one
+// batch or of several, must not skip what lies behind those stale bounds.
+TEST(CoarseDepth, BoundsDoNotOutliveTheirDraw) {
+    Framebuffer fb = std::move(Framebuffer::create(W, H, DepthFormat::D24S8).value());
+    PipelineState st = harness::fullViewport(fb);
+    st.depthTest = true;
+    st.depthFunc = CompareFunc::Less;
+    // `n` copies of two triangles covering the whole target, copy i at NDC depth z + i * dz.
+    auto quads = [](int n, float z, float dz) {
+        std::vector<vec4> pos;
+        for (int i = 0; i < n; ++i)
+            for (vec2 p :
+                 {vec2(-1, -1), vec2(1, -1), vec2(1, 1), vec2(-1, -1), vec2(1, 1), vec2(-1, 1)})
+                pos.push_back(vec4(p.x, p.y, z + float(i) * dz, 1.0f));
+        return pos;
+    };
+    ConstantColorProgram prog;
+    prog.xf = Transforms::from(mat4(1.0f), mat4(1.0f));
+    Renderer r;
+    auto draw = [&](const std::vector<vec4>& pos) {
+        VertexAttribs attribs = harness::makeAttribs(pos);
+        DrawCall dc;
+        dc.count = uint32_t(pos.size());
+        return r.draw(fb, st, prog, attribs, dc).value();
+    };
+    // 12,000 triangles (2 batches), each copy behind the one before.
+    const std::vector<vec4> nearMany = quads(6000, -0.9f, 1e-4f);
+    fb.clearDepth(1.0);
+    const DrawStats first = draw(nearMany);
+    EXPECT_GT(first.hiddenInTile, 0u) << "the first draw must leave bounds";
+    for (int far : {1, 6000}) {
+        fb.clearDepth(1.0);
+        const DrawStats s = draw(quads(far, 0.8f, 0.0f));
+        EXPECT_EQ(s.fragments, uint64_t(W * H)) << far << " far copies: the first one is drawn";
+    }
+}
+
 // Functions other than LESS and LEQUAL, and programs that write gl_FragDepth, are never
 // skipped.
 TEST(CoarseDepth, OnlyLessAndLessEqualSkip) {
