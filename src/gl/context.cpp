@@ -743,10 +743,11 @@ bool Context::dedupeVertices(const std::vector<ImmediateVertex>& v, size_t count
     dedupeIndices_.resize(count);
     // The hashes first (independent, so they overlap), then the probes. The table is larger
     // than the caches for a big mesh and its slots are random: each vertex's slot is requested
-    // Ahead vertices early, and the record it holds half that early.
+    // Ahead vertices early, and the record it holds half that early (at 16 the load of that
+    // slot still waited on memory: 64 is ~3% faster on a 262,140-vertex part).
     dedupeHashes_.resize(count);
     for (size_t i = 0; i < count; ++i) dedupeHashes_[i] = hashRecord(v[i]) & (cap - 1);
-    constexpr size_t Ahead = 16;
+    constexpr size_t Ahead = 64;
     for (size_t i = 0; i < count; ++i) {
         if (i + Ahead < count) __builtin_prefetch(&dedupeTable_[dedupeHashes_[i + Ahead]]);
         if (i + Ahead / 2 < count) {
