@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "shader/builtin_programs.h"
 
@@ -67,6 +68,67 @@ FixedFunctionProgram::FixedFunctionProgram(const FixedFunctionState& s) : s_(s) 
     if (frontSecondary_ >= 0) layout_.set(frontSecondary_, 3, colors);
     if (back_ >= 0) layout_.set(back_, 4, colors);
     if (backSecondary_ >= 0) layout_.set(backSecondary_, 3, colors);
+
+    // The lit configuration the vertex lanes cover: the front primary colour only, no colour
+    // material, no spot light and no specular term (their product is zero for every light, so
+    // evaluateLighting skips it). The per-light constants are computed here as evaluateLighting
+    // computes them per vertex, so the lanes see the same floats.
+    const LightingState& l = s_.lighting;
+    bool lanes =
+        lit && !twoSided_ && !secondary_ && texCoord_ < 0 && fogCoord_ < 0 && !l.colorMaterial;
+    LitVertexInput u{};
+    for (size_t li = 0; lanes && li < l.lights.size(); ++li) {
+        const LightSource& ls = l.lights[li];
+        if (!ls.enabled) continue;
+        if (ls.spotCutoff != 180.0f ||
+            !(l.front.specular.xyz() * ls.specular.xyz() == vec3(0.0f))) {
+            lanes = false;
+            break;
+        }
+        LitVertexInput::Light& o = u.light[u.lights++];
+        o.positional = ls.position.w != 0.0f;
+        const vec3 p = o.positional ? ls.position.xyz() / ls.position.w : vec3(0.0f);
+        const vec3 d = o.positional ? vec3(0.0f) : normalize(ls.position.xyz());
+        const vec3 ambient = l.front.ambient.xyz() * ls.ambient.xyz();
+        const vec3 diffuse = l.front.diffuse.xyz() * ls.diffuse.xyz();
+        for (int c = 0; c < 3; ++c) {
+            o.position[c] = p[c];
+            o.direction[c] = d[c];
+            o.attenuation[c] = ls.attenuation[c];
+            o.ambient[c] = ambient[c];
+            o.diffuse[c] = diffuse[c];
+        }
+    }
+    if (lanes) {
+        static_assert(sizeof(mat4) == sizeof u.clipFromObject &&
+                      sizeof(mat3) == sizeof u.normalFromObject);
+        std::memcpy(u.clipFromObject, &s_.clipFromObject, sizeof u.clipFromObject);
+        std::memcpy(u.eyeFromObject, &s_.eyeFromObject, sizeof u.eyeFromObject);
+        std::memcpy(u.normalFromObject, &normalFromObject_, sizeof u.normalFromObject);
+        u.normalize = l.normalize;
+        u.rescale = rescale_;
+        const vec3 base = l.front.emission.xyz() + l.front.ambient.xyz() * l.modelAmbient.xyz();
+        for (int c = 0; c < 3; ++c) u.base[c] = base[c];
+        u.alpha = std::clamp(l.front.diffuse.w, 0.0f, 1.0f);
+        litLanes_ = u;
+    }
+}
+
+void FixedFunctionProgram::vertices(const VertexAttribs& in, const uint32_t* indices, int count,
+                                    VertexOut* out) const {
+    if (!litLanes_) return Program::vertices(in, indices, count, out);
+    LitVertexInput u = *litLanes_;
+    const AttribArray& position = in.attrib[attrib::Position];
+    const AttribArray& normal = in.attrib[attrib::Normal];
+    for (int k = 0; k < MaxVertexBatch; ++k) {
+        // Entries past `count` repeat vertex 0: finite inputs for the unused lanes.
+        const uint32_t index = indices[k < count ? k : 0];
+        const vec4 p = position.fetch(index);
+        const vec4 n = normal.fetch(index);
+        for (int c = 0; c < 4; ++c) u.position[c][k] = p[c];
+        for (int c = 0; c < 3; ++c) u.normal[c][k] = n[c];
+    }
+    litVertices(u, count, out);
 }
 
 bool FixedFunctionProgram::directColor(DirectColor& out) const {

@@ -13,6 +13,7 @@
 #include "gl/texture.h"
 #include "math/mat.h"
 #include "raster/state.h"
+#include "shader/builtin_lanes.h"
 #include "shader/shader.h"
 
 namespace sgl::gl {
@@ -42,6 +43,10 @@ class FixedFunctionProgram final : public Program {
 
     VaryingLayout layout() const override { return layout_; }
     void vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const override;
+    /// vertex() on a batch: in SIMD lanes (shader/builtin_lanes.inc) for the lit configuration
+    /// they cover (litLanes_), else one vertex at a time; the same records either way.
+    void vertices(const VertexAttribs& in, const uint32_t* indices, int count,
+                  VertexOut* out) const override;
     void fragment(FragmentQuad& quad) const override;
     bool mayDiscard() const override { return s_.alphaTest; }
     bool readsFragCoord() const override { return false; }  // fog uses a varying
@@ -60,6 +65,8 @@ class FixedFunctionProgram final : public Program {
     // Varying slots; -1 when unused. Colours are 4 floats (secondary 3), texcoords 4, fog 1.
     int frontSecondary_ = -1, back_ = -1, backSecondary_ = -1, texCoord_ = -1, fogCoord_ = -1;
     VaryingLayout layout_;
+    /// The draw's constants for the lit vertex lanes, when its state is one they cover.
+    std::optional<LitVertexInput> litLanes_;
 };
 
 }  // namespace sgl::gl

@@ -34,19 +34,50 @@ struct VertexLaneInput {
     alignas(64) float normal[3][MaxVertexBatch];
 };
 
+/// GL's fixed-function lighting of a vertex (GL 1.5 §2.14.1) in the configuration
+/// gl::FixedFunctionProgram hands to litVertexLanes: front colour only, no spot light, no
+/// specular term, no colour material, no texture coordinate or fog. Per-light products are
+/// computed once by the caller as its vertex() computes them per vertex (the same floats).
+struct LitVertexInput {
+    struct Light {
+        bool positional;
+        float position[3];   ///< positional: position.xyz / position.w
+        float direction[3];  ///< directional: normalize(position.xyz)
+        float attenuation[3];
+        float ambient[3];  ///< material ambient * light ambient
+        float diffuse[3];  ///< material diffuse * light diffuse
+    };
+    float clipFromObject[16], eyeFromObject[16], normalFromObject[9];
+    bool normalize;  ///< GL_NORMALIZE, else the normal is scaled by `rescale`
+    float rescale;
+    float base[3];  ///< emission + material ambient * model ambient
+    float alpha;    ///< clamp(material diffuse alpha, 0, 1)
+    int lights;     ///< enabled lights, in order
+    Light light[8];
+    alignas(64) float position[4][MaxVertexBatch];
+    alignas(64) float normal[3][MaxVertexBatch];
+};
+
+/// litVertexLanes of the build util/simd_target.h selects (builtin_programs.cpp).
+void litVertices(const LitVertexInput& in, int count, VertexOut* out);
+
 // Writes gl_FragColor of quads[0 .. count) as BlinnPhongProgram::fragment does; writes
-// out[0 .. count) as the `stage` program's vertex() does.
+// out[0 .. count) as the `stage` program's vertex() does; writes out[0 .. count)'s
+// gl_Position and primary colour (varyings 0-3) as FixedFunctionProgram::vertex does.
 namespace simd_vector {
 void blinnPhongQuads(const BlinnPhongProgram& p, FragmentQuad* quads, int count);
 void vertexLanes(VertexStage stage, const VertexLaneInput& in, int count, VertexOut* out);
+void litVertexLanes(const LitVertexInput& in, int count, VertexOut* out);
 }  // namespace simd_vector
 namespace simd_avx2 {
 void blinnPhongQuads(const BlinnPhongProgram& p, FragmentQuad* quads, int count);
 void vertexLanes(VertexStage stage, const VertexLaneInput& in, int count, VertexOut* out);
+void litVertexLanes(const LitVertexInput& in, int count, VertexOut* out);
 }  // namespace simd_avx2
 namespace simd_avx512 {
 void blinnPhongQuads(const BlinnPhongProgram& p, FragmentQuad* quads, int count);
 void vertexLanes(VertexStage stage, const VertexLaneInput& in, int count, VertexOut* out);
+void litVertexLanes(const LitVertexInput& in, int count, VertexOut* out);
 }  // namespace simd_avx512
 
 }  // namespace sgl

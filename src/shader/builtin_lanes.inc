@@ -277,7 +277,81 @@ SGL_SIMD_INLINE void vertexGroup(VertexStage stage, const VertexLaneInput& u, in
     }
 }
 
+// Vertices first .. first + N of a fixed-function batch (gl/fixed_function.cpp's vertex() and
+// gl/lighting.cpp's evaluateLighting for LitVertexInput's configuration, operation for
+// operation); only those below `count` are written.
+template <int N>
+SGL_SIMD_INLINE void litGroup(const LitVertexInput& u, int first, int count, VertexOut* out) {
+    const F<N> zero = splat<N>(0.0f), one = splat<N>(1.0f);
+    F<N> pc[4], nc[3];
+    gather<N, 4>(u.position, first, pc);
+    gather<N, 3>(u.normal, first, nc);
+    const V4<N> p{pc[0], pc[1], pc[2], pc[3]};
+    const V4<N> clip = mul4<N>(u.clipFromObject, p);
+    const V4<N> eye4 = mul4<N>(u.eyeFromObject, p);
+    V3<N> n = mul3<N>(u.normalFromObject, {nc[0], nc[1], nc[2]});
+    if (u.normalize) {
+        const F<N> len = sqrtLanes<N>(dot3(n, n));
+        const auto ok = len > zero;
+        n = {ok ? n.x / len : n.x, ok ? n.y / len : n.y, ok ? n.z / len : n.z};
+    } else {
+        const F<N> s = splat<N>(u.rescale);
+        n = {n.x * s, n.y * s, n.z * s};
+    }
+    const auto hasW = eye4.w != zero;
+    const V3<N> e{hasW ? eye4.x / eye4.w : eye4.x, hasW ? eye4.y / eye4.w : eye4.y,
+                  hasW ? eye4.z / eye4.w : eye4.z};
+    F<N> color[3] = {splat<N>(u.base[0]), splat<N>(u.base[1]), splat<N>(u.base[2])};
+    for (int li = 0; li < u.lights; ++li) {
+        const LitVertexInput::Light& l = u.light[li];
+        V3<N> vp;
+        F<N> attenuation = one;
+        if (l.positional) {
+            const V3<N> d{splat<N>(l.position[0]) - e.x, splat<N>(l.position[1]) - e.y,
+                          splat<N>(l.position[2]) - e.z};
+            const F<N> dist = sqrtLanes<N>(dot3(d, d));
+            const auto ok = dist > zero;
+            vp = {ok ? d.x / dist : zero, ok ? d.y / dist : zero, ok ? d.z / dist : zero};
+            attenuation = one / (splat<N>(l.attenuation[0]) + splat<N>(l.attenuation[1]) * dist +
+                                 splat<N>(l.attenuation[2]) * dist * dist);
+        } else {
+            vp = {splat<N>(l.direction[0]), splat<N>(l.direction[1]), splat<N>(l.direction[2])};
+        }
+        const F<N> k = attenuation * one;  // times the spot factor, 1
+        const F<N> dnl = dot3(n, vp);
+        const F<N> diffuse = dnl < zero ? zero : dnl;
+        const auto lit = k != zero;  // a light whose factor is 0 adds nothing
+        for (int c = 0; c < 3; ++c) {
+            const F<N> term = splat<N>(l.ambient[c]) + diffuse * splat<N>(l.diffuse[c]);
+            color[c] = lit ? color[c] + k * term : color[c];
+        }
+    }
+    for (int k = 0; k < N && first + k < count; ++k) {
+        VertexOut& o = out[first + k];
+        const float position[4] = {clip.x[k], clip.y[k], clip.z[k], clip.w[k]};
+        std::memcpy(static_cast<void*>(&o.gl_Position), position, sizeof position);
+        for (int c = 0; c < 3; ++c) {
+            // std::min(std::max(x, 0), 1)
+            const float x = color[c][k];
+            const float lo = x < 0.0f ? 0.0f : x;
+            o.varyings[c] = 1.0f < lo ? 1.0f : lo;
+        }
+        o.varyings[3] = u.alpha;
+    }
+}
+
 }  // namespace
+
+__attribute__((flatten)) void litVertexLanes(const LitVertexInput& u, int count, VertexOut* out) {
+#if defined(__AVX512F__)
+    constexpr int N = 16;
+#elif defined(__AVX__)
+    constexpr int N = 8;
+#else
+    constexpr int N = 4;
+#endif
+    for (int first = 0; first < count; first += N) litGroup<N>(u, first, count, out);
+}
 
 __attribute__((flatten)) void vertexLanes(VertexStage stage, const VertexLaneInput& u, int count,
                                          VertexOut* out) {

@@ -67,6 +67,27 @@ VertexLanesFn vertexLanesBuild() {
     return simd_vector::vertexLanes;
 }
 
+using LitLanesFn = void (*)(const LitVertexInput&, int, VertexOut*);
+
+LitLanesFn litLanesBuild() {
+    switch (simdTarget()) {
+        case SimdTarget::Scalar:
+        case SimdTarget::Vector:
+            break;
+#if SGL_HAVE_X86_BUILDS
+        case SimdTarget::Avx2:
+            return simd_avx2::litVertexLanes;
+        case SimdTarget::Avx512:
+            return simd_avx512::litVertexLanes;
+#else
+        case SimdTarget::Avx2:
+        case SimdTarget::Avx512:
+            break;
+#endif
+    }
+    return simd_vector::litVertexLanes;
+}
+
 static_assert(sizeof(mat4) == 16 * sizeof(float) && sizeof(mat3) == 9 * sizeof(float),
               "matrices are column-major floats");
 
@@ -100,6 +121,10 @@ void shadeBatch(VertexStage stage, const Transforms& xf, const PointLight* light
 }
 
 }  // namespace
+
+void litVertices(const LitVertexInput& in, int count, VertexOut* out) {
+    litLanesBuild()(in, count, out);
+}
 
 void ConstantColorProgram::vertices(const VertexAttribs& in, const uint32_t* indices, int count,
                                     VertexOut* out) const {

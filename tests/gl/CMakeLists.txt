@@ -8,6 +8,9 @@ softgl_add_test(softgl_gl_attrib_test SOURCES gl_attrib_test.cpp
 softgl_add_test(softgl_gl_direct_test SOURCES fixed_function_direct_test.cpp
   LIBS softgl_gl softgl_raster softgl_shader softgl_math softgl_util)
 target_include_directories(softgl_gl_direct_test PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+# Fixed function's vertex batches (SIMD lanes) against vertex().
+softgl_add_test(softgl_gl_vertices_test SOURCES fixed_function_vertices_test.cpp
+  LIBS softgl_gl softgl_raster softgl_shader softgl_math softgl_util)
 # --- Error semantics, behaviour and stress through the C API (gl_test_util.h shared).
 softgl_add_test(softgl_gl_errors_test SOURCES gl_errors_test.cpp
   LIBS softgl_gl softgl_raster softgl_shader softgl_math softgl_util)
