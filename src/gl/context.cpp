@@ -28,12 +28,6 @@ bool MatrixStack::pop() {
 
 namespace {
 
-// initial-exec: every gl* call reads this, and in a shared library the default
-// (general-dynamic) model makes each read a call to __tls_get_addr. One pointer fits the
-// static TLS surplus glibc keeps for libraries loaded with dlopen, so libsoftgl.so still loads
-// either way (Mesa's libGL does the same for its current context).
-__attribute__((tls_model("initial-exec"))) thread_local Context* tlsCurrent = nullptr;
-
 std::optional<CompareFunc> toCompareFunc(GLenum f) {
     switch (f) {
         case GL_NEVER:
@@ -130,7 +124,12 @@ float clamp01f(float v) { return v > 0.0f ? (v < 1.0f ? v : 1.0f) : 0.0f; }
 
 }  // namespace
 
-Context* currentContext() { return tlsCurrent; }
+// initial-exec (context.h): every gl* call reads this, and in a shared library the default
+// (general-dynamic) model makes each read a call to __tls_get_addr. One pointer fits the
+// static TLS surplus glibc keeps for libraries loaded with dlopen, so libsoftgl.so still loads
+// either way (Mesa's libGL does the same for its current context).
+constinit __attribute__((tls_model("initial-exec"))) thread_local Context* tlsCurrent = nullptr;
+
 void setCurrentContext(Context* ctx) { tlsCurrent = ctx; }
 
 Context::Context() {

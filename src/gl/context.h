@@ -345,8 +345,10 @@ class Context {
     size_t immediatePartVertices_ = ImmediateBatchVertices;
 };
 
-/// The calling thread's current context, or null (entry points are then no-ops).
-Context* currentContext();
+/// The calling thread's current context, or null (entry points are then no-ops); read inline
+/// by every gl* entry point (constinit: no per-access check for a dynamic initialiser).
+extern constinit __attribute__((tls_model("initial-exec"))) thread_local Context* tlsCurrent;
+inline Context* currentContext() { return tlsCurrent; }
 void setCurrentContext(Context* ctx);
 
 }  // namespace sgl::gl
