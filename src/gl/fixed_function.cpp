@@ -69,15 +69,17 @@ FixedFunctionProgram::FixedFunctionProgram(const FixedFunctionState& s) : s_(s) 
     if (back_ >= 0) layout_.set(back_, 4, colors);
     if (backSecondary_ >= 0) layout_.set(backSecondary_, 3, colors);
 
-    // The lit configuration the vertex lanes cover: the front primary colour only, no colour
-    // material, no spot light and no specular term (their product is zero for every light, so
-    // evaluateLighting skips it). The per-light constants are computed here as evaluateLighting
-    // computes them per vertex, so the lanes see the same floats.
+    // The configurations the vertex lanes cover: unlit, or lit with the front primary colour
+    // only, no colour material, no spot light and no specular term (their product is zero for
+    // every light, so evaluateLighting skips it); no texture coordinates or fog. The per-light
+    // constants are computed here as evaluateLighting computes them per vertex, so the lanes see
+    // the same floats.
     const LightingState& l = s_.lighting;
     bool lanes =
-        lit && !twoSided_ && !secondary_ && texCoord_ < 0 && fogCoord_ < 0 && !l.colorMaterial;
+        !twoSided_ && !secondary_ && texCoord_ < 0 && fogCoord_ < 0 && !(lit && l.colorMaterial);
     LitVertexInput u{};
-    for (size_t li = 0; lanes && li < l.lights.size(); ++li) {
+    u.lighting = lit;
+    for (size_t li = 0; lanes && lit && li < l.lights.size(); ++li) {
         const LightSource& ls = l.lights[li];
         if (!ls.enabled) continue;
         if (ls.spotCutoff != 180.0f ||
@@ -120,13 +122,19 @@ void FixedFunctionProgram::vertices(const VertexAttribs& in, const uint32_t* ind
     LitVertexInput u = *litLanes_;
     const AttribArray& position = in.attrib[attrib::Position];
     const AttribArray& normal = in.attrib[attrib::Normal];
+    const AttribArray& color = in.attrib[attrib::Color];
     for (int k = 0; k < MaxVertexBatch; ++k) {
         // Entries past `count` repeat vertex 0: finite inputs for the unused lanes.
         const uint32_t index = indices[k < count ? k : 0];
         const vec4 p = position.fetch(index);
-        const vec4 n = normal.fetch(index);
         for (int c = 0; c < 4; ++c) u.position[c][k] = p[c];
-        for (int c = 0; c < 3; ++c) u.normal[c][k] = n[c];
+        if (u.lighting) {
+            const vec4 n = normal.fetch(index);
+            for (int c = 0; c < 3; ++c) u.normal[c][k] = n[c];
+        } else {
+            const vec4 col = color.fetch(index);
+            for (int c = 0; c < 4; ++c) u.color[c][k] = col[c];
+        }
     }
     litVertices(u, count, out);
 }

@@ -34,10 +34,11 @@ struct VertexLaneInput {
     alignas(64) float normal[3][MaxVertexBatch];
 };
 
-/// GL's fixed-function lighting of a vertex (GL 1.5 §2.14.1) in the configuration
-/// gl::FixedFunctionProgram hands to litVertexLanes: front colour only, no spot light, no
-/// specular term, no colour material, no texture coordinate or fog. Per-light products are
-/// computed once by the caller as its vertex() computes them per vertex (the same floats).
+/// GL's fixed-function vertex stage (GL 1.5 §2.14.1) in the configurations
+/// gl::FixedFunctionProgram hands to litVertexLanes: unlit, or lit with the front colour only,
+/// no spot light, no specular term and no colour material; no texture coordinate or fog. Per-light
+/// products are computed once by the caller as its vertex() computes them per vertex (the same
+/// floats).
 struct LitVertexInput {
     struct Light {
         bool positional;
@@ -48,6 +49,9 @@ struct LitVertexInput {
         float diffuse[3];  ///< material diffuse * light diffuse
     };
     float clipFromObject[16], eyeFromObject[16], normalFromObject[9];
+    /// GL_LIGHTING: off, the primary colour is the vertex colour clamped to [0, 1] (`color`),
+    /// and nothing below is read but the positions.
+    bool lighting;
     bool normalize;  ///< GL_NORMALIZE, else the normal is scaled by `rescale`
     float rescale;
     float base[3];  ///< emission + material ambient * model ambient
@@ -56,6 +60,7 @@ struct LitVertexInput {
     Light light[8];
     alignas(64) float position[4][MaxVertexBatch];
     alignas(64) float normal[3][MaxVertexBatch];
+    alignas(64) float color[4][MaxVertexBatch];  ///< unlit only
 };
 
 /// litVertexLanes of the build util/simd_target.h selects (builtin_programs.cpp).

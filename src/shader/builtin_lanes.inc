@@ -285,9 +285,23 @@ SGL_SIMD_INLINE void litGroup(const LitVertexInput& u, int first, int count, Ver
     const F<N> zero = splat<N>(0.0f), one = splat<N>(1.0f);
     F<N> pc[4], nc[3];
     gather<N, 4>(u.position, first, pc);
-    gather<N, 3>(u.normal, first, nc);
     const V4<N> p{pc[0], pc[1], pc[2], pc[3]};
     const V4<N> clip = mul4<N>(u.clipFromObject, p);
+    if (!u.lighting) {
+        for (int k = 0; k < N && first + k < count; ++k) {
+            VertexOut& o = out[first + k];
+            const float position[4] = {clip.x[k], clip.y[k], clip.z[k], clip.w[k]};
+            std::memcpy(static_cast<void*>(&o.gl_Position), position, sizeof position);
+            for (int c = 0; c < 4; ++c) {
+                // std::min(std::max(x, 0), 1)
+                const float x = u.color[c][first + k];
+                const float lo = x < 0.0f ? 0.0f : x;
+                o.varyings[c] = 1.0f < lo ? 1.0f : lo;
+            }
+        }
+        return;
+    }
+    gather<N, 3>(u.normal, first, nc);
     const V4<N> eye4 = mul4<N>(u.eyeFromObject, p);
     V3<N> n = mul3<N>(u.normalFromObject, {nc[0], nc[1], nc[2]});
     if (u.normalize) {

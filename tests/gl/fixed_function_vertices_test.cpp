@@ -3,8 +3,8 @@
 // configuration they cover) against vertex() one vertex at a time, bit for bit, in every SIMD
 // build and batch size: positional and directional lights, several lights, attenuation,
 // GL_NORMALIZE and GL_RESCALE_NORMAL, a vertex at a light, a light whose factor is 0, eye w of
-// 0; and the configurations the lanes do not cover (spot light, specular, colour material, two
-// sides, unlit), which take vertex() itself.
+// 0; unlit with colours to clamp; and the configurations the lanes do not cover (spot light,
+// specular, colour material, two sides, fog), which take vertex() itself.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -41,7 +41,7 @@ Arrays makeArrays() {
         if (i % 41 == 3) n[0] = n[1] = n[2] = 0.0f;
         a.position.insert(a.position.end(), p, p + 4);
         a.normal.insert(a.normal.end(), n, n + 3);
-        for (int c = 0; c < 4; ++c) a.color.push_back(0.5f + 0.5f * u(rng));
+        for (int c = 0; c < 4; ++c) a.color.push_back(0.5f + 0.8f * u(rng));  // some clamped
     }
     a.in.vertexCount = Count;
     a.in.attrib[attrib::Position] = {a.position.data(), AttribType::Float, 4};
@@ -144,6 +144,12 @@ TEST(FixedFunctionVertices, BatchesEqualVertex) {
     gl::FixedFunctionState unlit = s;
     unlit.lighting.enabled = false;
     expectBatchesEqualVertex(unlit, a, "unlit");
+    Arrays constant = makeArrays();
+    constant.in.attrib[attrib::Color] = AttribArray{.constant = vec4(1.4f, -0.2f, 0.5f, 0.7f)};
+    expectBatchesEqualVertex(unlit, constant, "unlit, the current colour");
+    gl::FixedFunctionState fog = unlit;
+    fog.fog.enabled = true;
+    expectBatchesEqualVertex(fog, a, "unlit with fog (not covered)");
 }
 
 }  // namespace
