@@ -45,48 +45,28 @@ float lambert(const PointLight& light, const vec3& pEye, const vec3& n, vec3* lD
     return light.intensity * std::max(0.0f, dot(n, l)) / r2;
 }
 
-using VertexLanesFn = void (*)(VertexStage, const VertexLaneInput&, int, VertexOut*);
-
-// The build util/simd_target.h selects (as blinnPhongBuild below).
-VertexLanesFn vertexLanesBuild() {
+// The build util/simd_target.h selects of a function the lane builds define (the scalar target
+// has no build of its own here: the vector build's IEEE lane operations are its reference).
+template <typename Fn>
+Fn selectBuild(Fn vector, [[maybe_unused]] Fn avx2, [[maybe_unused]] Fn avx512) {
+#if SGL_HAVE_X86_BUILDS
     switch (simdTarget()) {
         case SimdTarget::Scalar:
         case SimdTarget::Vector:
             break;
-#if SGL_HAVE_X86_BUILDS
         case SimdTarget::Avx2:
-            return simd_avx2::vertexLanes;
+            return avx2;
         case SimdTarget::Avx512:
-            return simd_avx512::vertexLanes;
-#else
-        case SimdTarget::Avx2:
-        case SimdTarget::Avx512:
-            break;
-#endif
+            return avx512;
     }
-    return simd_vector::vertexLanes;
-}
-
-using LitLanesFn = void (*)(const LitVertexInput&, int, VertexOut*);
-
-LitLanesFn litLanesBuild() {
-    switch (simdTarget()) {
-        case SimdTarget::Scalar:
-        case SimdTarget::Vector:
-            break;
-#if SGL_HAVE_X86_BUILDS
-        case SimdTarget::Avx2:
-            return simd_avx2::litVertexLanes;
-        case SimdTarget::Avx512:
-            return simd_avx512::litVertexLanes;
-#else
-        case SimdTarget::Avx2:
-        case SimdTarget::Avx512:
-            break;
 #endif
-    }
-    return simd_vector::litVertexLanes;
+    return vector;
 }
+#if SGL_HAVE_X86_BUILDS
+#define SGL_LANE_BUILDS(fn) simd_vector::fn, simd_avx2::fn, simd_avx512::fn
+#else
+#define SGL_LANE_BUILDS(fn) simd_vector::fn, simd_vector::fn, simd_vector::fn
+#endif
 
 static_assert(sizeof(mat4) == 16 * sizeof(float) && sizeof(mat3) == 9 * sizeof(float),
               "matrices are column-major floats");
@@ -117,13 +97,13 @@ void shadeBatch(VertexStage stage, const Transforms& xf, const PointLight* light
             for (int c = 0; c < 3; ++c) u.normal[c][k] = n[c];
         }
     }
-    vertexLanesBuild()(stage, u, count, out);
+    selectBuild(SGL_LANE_BUILDS(vertexLanes))(stage, u, count, out);
 }
 
 }  // namespace
 
 void litVertices(const LitVertexInput& in, int count, VertexOut* out) {
-    litLanesBuild()(in, count, out);
+    selectBuild(SGL_LANE_BUILDS(litVertexLanes))(in, count, out);
 }
 
 void ConstantColorProgram::vertices(const VertexAttribs& in, const uint32_t* indices, int count,
@@ -188,36 +168,12 @@ void BlinnPhongProgram::vertex(const VertexAttribs& in, uint32_t index, VertexOu
     store(out, 0, vec3(xf.eyeFromObject * p));
     store(out, 3, xf.eyeNormalFromObject * vec3(in.attrib[attrib::Normal].fetch(index)));
 }
-namespace {
 
-using QuadsFn = void (*)(const BlinnPhongProgram&, FragmentQuad*, int);
-
-// The build util/simd_target.h selects (the scalar target has no build of its own here: the
-// vector build's IEEE lane operations are its reference).
-QuadsFn blinnPhongBuild() {
-    switch (simdTarget()) {
-        case SimdTarget::Scalar:
-        case SimdTarget::Vector:
-            break;
-#if SGL_HAVE_X86_BUILDS
-        case SimdTarget::Avx2:
-            return simd_avx2::blinnPhongQuads;
-        case SimdTarget::Avx512:
-            return simd_avx512::blinnPhongQuads;
-#else
-        case SimdTarget::Avx2:
-        case SimdTarget::Avx512:
-            break;
-#endif
-    }
-    return simd_vector::blinnPhongQuads;
+void BlinnPhongProgram::fragment(FragmentQuad& quad) const {
+    selectBuild(SGL_LANE_BUILDS(blinnPhongQuads))(*this, &quad, 1);
 }
-
-}  // namespace
-
-void BlinnPhongProgram::fragment(FragmentQuad& quad) const { blinnPhongBuild()(*this, &quad, 1); }
 void BlinnPhongProgram::fragmentQuads(FragmentQuad* quads, int count) const {
-    blinnPhongBuild()(*this, quads, count);
+    selectBuild(SGL_LANE_BUILDS(blinnPhongQuads))(*this, quads, count);
 }
 
 void DepthViewProgram::vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const {
