@@ -2,7 +2,6 @@
 #include "raster/binner.h"
 
 #include <algorithm>
-#include <cstdint>
 
 #include "raster/limits.h"
 #include "util/prefetch.h"
@@ -33,8 +32,7 @@ void Binner::bin(uint32_t command, const PixelRect& b) {
             std::vector<uint32_t>& bin = tiles_[size_t(ty) * size_t(tilesX_) + size_t(tx)];
             // The rasterizing threads read this bin in the last batch: its next line is
             // requested for writing ahead, so the store need not wait for their copies.
-            prefetchForWrite(reinterpret_cast<const void*>(
-                reinterpret_cast<uintptr_t>(bin.data() + bin.size()) + CacheLine));
+            prefetchForWrite(bin.data() + bin.size(), CacheLine);
             bin.push_back(command);
             ++binned_;
         }

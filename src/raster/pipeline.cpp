@@ -32,12 +32,6 @@ constexpr size_t ChunkPrimitives = 1 << 10;
 /// records) are requested for writing, in records.
 constexpr size_t WriteAhead = 16;
 
-/// The address `bytes` past `p`, for a prefetch only: it may lie past the end of the buffer
-/// (a prefetch never faults), so it is formed as an integer.
-inline const void* bytesAhead(const void* p, size_t bytes) {
-    return reinterpret_cast<const void*>(reinterpret_cast<uintptr_t>(p) + bytes);
-}
-
 }  // namespace
 
 /// No depth bound known for a tile (a real bound is a key; keys are below 2^32 - 1, the
@@ -155,7 +149,7 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
         for (uint32_t i = c * SlotChunk; i < end; ++i) {
             // The front end's threads read these records last frame: requested for writing
             // ahead, the store does not wait for their copies to be given up (~250 ns).
-            prefetchForWrite(bytesAhead(&post_[i], WriteAhead * sizeof(PostVertex)));
+            prefetchForWrite(&post_[i], WriteAhead * sizeof(PostVertex));
             const float* v = shaded_.at(i);
             PostVertex& p = post_[i];
             p.code = shaded_.valid[i] ? b.planes.outcode(v) : PostVertex::InvalidVertex;
@@ -207,7 +201,7 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
                 // front-end speed on two cores).
                 const TriangleSetup* out = k.triangles.data() + k.triangles.size();
                 for (size_t o = 0; o < sizeof(TriangleSetup); o += CacheLine)
-                    prefetchForWrite(bytesAhead(out, WriteAhead * sizeof(TriangleSetup) + o));
+                    prefetchForWrite(out, WriteAhead * sizeof(TriangleSetup) + o);
                 setupPrimitive(primitives_[i], nv, vertexEdgeFlags, b, k);
             }
             k.binner.resize(fb.width(), fb.height());

@@ -3,14 +3,12 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 
 namespace sgl {
 
 /// Bytes of a cache line on the CPUs softgl targets (x86-64, AArch64).
 constexpr size_t CacheLine = 64;
-
-/// Requests the cache line holding `p` for reading.
-inline void prefetchForRead(const void* p) { __builtin_prefetch(p, 0); }
 
 /// Requests the cache line holding `p` in a state that can be written (x86 PREFETCHW), so a
 /// later store does not wait for other cores to give up their copies. GCC's
@@ -23,6 +21,12 @@ inline void prefetchForWrite(const void* p) {
 #else
     __builtin_prefetch(p, 1);
 #endif
+}
+
+/// prefetchForWrite of the line `bytes` past `p`, which may lie past the end of the buffer (a
+/// prefetch never faults), so the address is formed as an integer.
+inline void prefetchForWrite(const void* p, size_t bytes) {
+    prefetchForWrite(reinterpret_cast<const void*>(reinterpret_cast<uintptr_t>(p) + bytes));
 }
 
 }  // namespace sgl
