@@ -119,24 +119,13 @@ FixedFunctionProgram::FixedFunctionProgram(const FixedFunctionState& s) : s_(s) 
 void FixedFunctionProgram::vertices(const VertexAttribs& in, const uint32_t* indices, int count,
                                     VertexOut* out) const {
     if (!litLanes_) return Program::vertices(in, indices, count, out);
-    LitVertexInput u = *litLanes_;
-    const AttribArray& position = in.attrib[attrib::Position];
-    const AttribArray& normal = in.attrib[attrib::Normal];
-    const AttribArray& color = in.attrib[attrib::Color];
-    for (int k = 0; k < MaxVertexBatch; ++k) {
-        // Entries past `count` repeat vertex 0: finite inputs for the unused lanes.
-        const uint32_t index = indices[k < count ? k : 0];
-        const vec4 p = position.fetch(index);
-        for (int c = 0; c < 4; ++c) u.position[c][k] = p[c];
-        if (u.lighting) {
-            const vec4 n = normal.fetch(index);
-            for (int c = 0; c < 3; ++c) u.normal[c][k] = n[c];
-        } else {
-            const vec4 col = color.fetch(index);
-            for (int c = 0; c < 4; ++c) u.color[c][k] = col[c];
-        }
-    }
-    litVertices(u, count, out);
+    VertexLaneBatch batch;
+    fetchLanes<4>(in.attrib[attrib::Position], indices, count, batch.position);
+    if (litLanes_->lighting)
+        fetchLanes<3>(in.attrib[attrib::Normal], indices, count, batch.normal);
+    else
+        fetchLanes<4>(in.attrib[attrib::Color], indices, count, batch.color);
+    litVertices(*litLanes_, batch, count, out);
 }
 
 bool FixedFunctionProgram::directColor(DirectColor& out) const {

@@ -22,16 +22,27 @@ constexpr uint32_t MaxWholeExponent = 1024;
 /// DepthViewProgram), GouraudLambertProgram's, or BlinnPhongProgram's.
 enum class VertexStage { Position, Lambert, Phong };
 
-/// What vertexLanes reads, as plain floats (the lane builds call no inline function of the
-/// math headers, which the linker could otherwise take from an AVX build for every caller):
-/// matrices column-major as math/mat.h stores them; component c of vertex k < MaxVertexBatch's
-/// fetched position (x, y, z, w) and normal at [c][k] (entries past `count` are padding, finite).
+/// The attributes of a batch of vertices as the lanes read them: component c of vertex
+/// k < MaxVertexBatch at [c][k] (entries past the batch's count are padding, finite).
+struct VertexLaneBatch {
+    alignas(64) float position[4][MaxVertexBatch];  ///< x, y, z, w
+    alignas(64) float normal[3][MaxVertexBatch];
+    alignas(64) float color[4][MaxVertexBatch];
+};
+
+/// Fetches the first `Components` (3 or 4) components of attribute `a` for indices[0 .. count)
+/// into `out` (the entries past `count` repeat vertex 0, so every lane computes on finite values).
+template <int Components>
+void fetchLanes(const AttribArray& a, const uint32_t* indices, int count,
+                float (*out)[MaxVertexBatch]);
+
+/// The uniforms vertexLanes reads, as plain floats (the lane builds call no inline function of
+/// the math headers, which the linker could otherwise take from an AVX build for every caller):
+/// matrices column-major as math/mat.h stores them.
 struct VertexLaneInput {
     float clipFromObject[16], eyeFromObject[16], eyeNormalFromObject[9];
     float lightPosition[3], lightIntensity;
     float ka[3], kd[3];
-    alignas(64) float position[4][MaxVertexBatch];
-    alignas(64) float normal[3][MaxVertexBatch];
 };
 
 /// GL's fixed-function vertex stage (GL 1.5 §2.14.1) in the configurations
@@ -49,8 +60,8 @@ struct LitVertexInput {
         float diffuse[3];  ///< material diffuse * light diffuse
     };
     float clipFromObject[16], eyeFromObject[16], normalFromObject[9];
-    /// GL_LIGHTING: off, the primary colour is the vertex colour clamped to [0, 1] (`color`),
-    /// and nothing below is read but the positions.
+    /// GL_LIGHTING: off, the primary colour is the batch's colour clamped to [0, 1], and
+    /// nothing below is read (nor the batch's normals).
     bool lighting;
     bool normalize;  ///< GL_NORMALIZE, else the normal is scaled by `rescale`
     float rescale;
@@ -58,31 +69,34 @@ struct LitVertexInput {
     float alpha;    ///< clamp(material diffuse alpha, 0, 1)
     int lights;     ///< enabled lights, in order
     Light light[8];
-    alignas(64) float position[4][MaxVertexBatch];
-    alignas(64) float normal[3][MaxVertexBatch];
-    alignas(64) float color[4][MaxVertexBatch];  ///< unlit only
 };
 
 /// litVertexLanes of the build util/simd_target.h selects (builtin_programs.cpp).
-void litVertices(const LitVertexInput& in, int count, VertexOut* out);
+void litVertices(const LitVertexInput& in, const VertexLaneBatch& batch, int count, VertexOut* out);
 
 // Writes gl_FragColor of quads[0 .. count) as BlinnPhongProgram::fragment does; writes
 // out[0 .. count) as the `stage` program's vertex() does; writes out[0 .. count)'s
 // gl_Position and primary colour (varyings 0-3) as FixedFunctionProgram::vertex does.
 namespace simd_vector {
 void blinnPhongQuads(const BlinnPhongProgram& p, FragmentQuad* quads, int count);
-void vertexLanes(VertexStage stage, const VertexLaneInput& in, int count, VertexOut* out);
-void litVertexLanes(const LitVertexInput& in, int count, VertexOut* out);
+void vertexLanes(VertexStage stage, const VertexLaneInput& in, const VertexLaneBatch& batch,
+                 int count, VertexOut* out);
+void litVertexLanes(const LitVertexInput& in, const VertexLaneBatch& batch, int count,
+                    VertexOut* out);
 }  // namespace simd_vector
 namespace simd_avx2 {
 void blinnPhongQuads(const BlinnPhongProgram& p, FragmentQuad* quads, int count);
-void vertexLanes(VertexStage stage, const VertexLaneInput& in, int count, VertexOut* out);
-void litVertexLanes(const LitVertexInput& in, int count, VertexOut* out);
+void vertexLanes(VertexStage stage, const VertexLaneInput& in, const VertexLaneBatch& batch,
+                 int count, VertexOut* out);
+void litVertexLanes(const LitVertexInput& in, const VertexLaneBatch& batch, int count,
+                    VertexOut* out);
 }  // namespace simd_avx2
 namespace simd_avx512 {
 void blinnPhongQuads(const BlinnPhongProgram& p, FragmentQuad* quads, int count);
-void vertexLanes(VertexStage stage, const VertexLaneInput& in, int count, VertexOut* out);
-void litVertexLanes(const LitVertexInput& in, int count, VertexOut* out);
+void vertexLanes(VertexStage stage, const VertexLaneInput& in, const VertexLaneBatch& batch,
+                 int count, VertexOut* out);
+void litVertexLanes(const LitVertexInput& in, const VertexLaneBatch& batch, int count,
+                    VertexOut* out);
 }  // namespace simd_avx512
 
 }  // namespace sgl

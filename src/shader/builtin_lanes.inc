@@ -234,13 +234,36 @@ SGL_SIMD_INLINE V3<N> mul3(const float* m, const V3<N>& v) {
     return {r[0], r[1], r[2]};
 }
 
+// Lane k of `clip` into o.gl_Position.
+template <int N>
+SGL_SIMD_INLINE void storePosition(VertexOut& o, const V4<N>& clip, int k) {
+    const float position[4] = {clip.x[k], clip.y[k], clip.z[k], clip.w[k]};
+    std::memcpy(static_cast<void*>(&o.gl_Position), position, sizeof position);
+}
+
+// std::min(std::max(x, 0), 1), as math/vec.h's clamp computes it.
+SGL_SIMD_INLINE float clamp01(float x) {
+    const float lo = x < 0.0f ? 0.0f : x;
+    return 1.0f < lo ? 1.0f : lo;
+}
+
+// Vertex lanes per group: the widest lane count this build holds in a register.
+#if defined(__AVX512F__)
+constexpr int VertexGroupLanes = 16;
+#elif defined(__AVX__)
+constexpr int VertexGroupLanes = 8;
+#else
+constexpr int VertexGroupLanes = 4;
+#endif
+static_assert(MaxVertexBatch % VertexGroupLanes == 0);
+
 // Vertices first .. first + N of the batch (builtin_programs.cpp has the one-vertex forms);
 // only those below `count` are written.
 template <int N>
-SGL_SIMD_INLINE void vertexGroup(VertexStage stage, const VertexLaneInput& u, int first,
-                                 int count, VertexOut* out) {
+SGL_SIMD_INLINE void vertexGroup(VertexStage stage, const VertexLaneInput& u,
+                                 const VertexLaneBatch& b, int first, int count, VertexOut* out) {
     F<N> pc[4];
-    gather<N, 4>(u.position, first, pc);
+    gather<N, 4>(b.position, first, pc);
     const V4<N> p{pc[0], pc[1], pc[2], pc[3]};
     const V4<N> clip = mul4<N>(u.clipFromObject, p);
     F<N> v[6];
@@ -248,7 +271,7 @@ SGL_SIMD_INLINE void vertexGroup(VertexStage stage, const VertexLaneInput& u, in
     if (stage != VertexStage::Position) {
         const V4<N> eye = mul4<N>(u.eyeFromObject, p);
         F<N> nc[3];
-        gather<N, 3>(u.normal, first, nc);
+        gather<N, 3>(b.normal, first, nc);
         const V3<N> nEye = mul3<N>(u.eyeNormalFromObject, {nc[0], nc[1], nc[2]});
         if (stage == VertexStage::Phong) {
             v[0] = eye.x, v[1] = eye.y, v[2] = eye.z;
@@ -271,8 +294,7 @@ SGL_SIMD_INLINE void vertexGroup(VertexStage stage, const VertexLaneInput& u, in
     }
     for (int k = 0; k < N && first + k < count; ++k) {
         VertexOut& o = out[first + k];
-        const float position[4] = {clip.x[k], clip.y[k], clip.z[k], clip.w[k]};
-        std::memcpy(static_cast<void*>(&o.gl_Position), position, sizeof position);
+        storePosition<N>(o, clip, k);
         for (int c = 0; c < varyings; ++c) o.varyings[c] = v[c][k];
     }
 }
@@ -281,27 +303,22 @@ SGL_SIMD_INLINE void vertexGroup(VertexStage stage, const VertexLaneInput& u, in
 // gl/lighting.cpp's evaluateLighting for LitVertexInput's configuration, operation for
 // operation); only those below `count` are written.
 template <int N>
-SGL_SIMD_INLINE void litGroup(const LitVertexInput& u, int first, int count, VertexOut* out) {
+SGL_SIMD_INLINE void litGroup(const LitVertexInput& u, const VertexLaneBatch& b, int first,
+                              int count, VertexOut* out) {
     const F<N> zero = splat<N>(0.0f), one = splat<N>(1.0f);
     F<N> pc[4], nc[3];
-    gather<N, 4>(u.position, first, pc);
+    gather<N, 4>(b.position, first, pc);
     const V4<N> p{pc[0], pc[1], pc[2], pc[3]};
     const V4<N> clip = mul4<N>(u.clipFromObject, p);
     if (!u.lighting) {
         for (int k = 0; k < N && first + k < count; ++k) {
             VertexOut& o = out[first + k];
-            const float position[4] = {clip.x[k], clip.y[k], clip.z[k], clip.w[k]};
-            std::memcpy(static_cast<void*>(&o.gl_Position), position, sizeof position);
-            for (int c = 0; c < 4; ++c) {
-                // std::min(std::max(x, 0), 1)
-                const float x = u.color[c][first + k];
-                const float lo = x < 0.0f ? 0.0f : x;
-                o.varyings[c] = 1.0f < lo ? 1.0f : lo;
-            }
+            storePosition<N>(o, clip, k);
+            for (int c = 0; c < 4; ++c) o.varyings[c] = clamp01(b.color[c][first + k]);
         }
         return;
     }
-    gather<N, 3>(u.normal, first, nc);
+    gather<N, 3>(b.normal, first, nc);
     const V4<N> eye4 = mul4<N>(u.eyeFromObject, p);
     V3<N> n = mul3<N>(u.normalFromObject, {nc[0], nc[1], nc[2]});
     if (u.normalize) {
@@ -342,44 +359,26 @@ SGL_SIMD_INLINE void litGroup(const LitVertexInput& u, int first, int count, Ver
     }
     for (int k = 0; k < N && first + k < count; ++k) {
         VertexOut& o = out[first + k];
-        const float position[4] = {clip.x[k], clip.y[k], clip.z[k], clip.w[k]};
-        std::memcpy(static_cast<void*>(&o.gl_Position), position, sizeof position);
-        for (int c = 0; c < 3; ++c) {
-            // std::min(std::max(x, 0), 1)
-            const float x = color[c][k];
-            const float lo = x < 0.0f ? 0.0f : x;
-            o.varyings[c] = 1.0f < lo ? 1.0f : lo;
-        }
+        storePosition<N>(o, clip, k);
+        for (int c = 0; c < 3; ++c) o.varyings[c] = clamp01(color[c][k]);
         o.varyings[3] = u.alpha;
     }
 }
 
 }  // namespace
 
-__attribute__((flatten)) void litVertexLanes(const LitVertexInput& u, int count, VertexOut* out) {
-#if defined(__AVX512F__)
-    constexpr int N = 16;
-#elif defined(__AVX__)
-    constexpr int N = 8;
-#else
-    constexpr int N = 4;
-#endif
-    for (int first = 0; first < count; first += N) litGroup<N>(u, first, count, out);
+// Groups of VertexGroupLanes; the last group's lanes past `count` compute on the batch's
+// padding and are not written.
+__attribute__((flatten)) void litVertexLanes(const LitVertexInput& u, const VertexLaneBatch& b,
+                                            int count, VertexOut* out) {
+    for (int first = 0; first < count; first += VertexGroupLanes)
+        litGroup<VertexGroupLanes>(u, b, first, count, out);
 }
 
-__attribute__((flatten)) void vertexLanes(VertexStage stage, const VertexLaneInput& u, int count,
-                                         VertexOut* out) {
-    // Groups of the widest lane count this build holds in a register; the last group's lanes
-    // past `count` shade the padding and are not written.
-#if defined(__AVX512F__)
-    constexpr int N = 16;
-#elif defined(__AVX__)
-    constexpr int N = 8;
-#else
-    constexpr int N = 4;
-#endif
-    static_assert(MaxVertexBatch % N == 0);
-    for (int first = 0; first < count; first += N) vertexGroup<N>(stage, u, first, count, out);
+__attribute__((flatten)) void vertexLanes(VertexStage stage, const VertexLaneInput& u,
+                                         const VertexLaneBatch& b, int count, VertexOut* out) {
+    for (int first = 0; first < count; first += VertexGroupLanes)
+        vertexGroup<VertexGroupLanes>(stage, u, b, first, count, out);
 }
 
 __attribute__((flatten)) void blinnPhongQuads(const BlinnPhongProgram& p, FragmentQuad* quads,

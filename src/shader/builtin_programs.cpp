@@ -71,8 +71,8 @@ Fn selectBuild(Fn vector, [[maybe_unused]] Fn avx2, [[maybe_unused]] Fn avx512) 
 static_assert(sizeof(mat4) == 16 * sizeof(float) && sizeof(mat3) == 9 * sizeof(float),
               "matrices are column-major floats");
 
-// A built-in vertex stage on a batch: the inputs fetched here (vertex k's entries past `count`
-// repeat vertex 0, so every lane computes on finite values), then the lanes of one build.
+// A built-in vertex stage on a batch: its uniforms and attributes as the lanes read them, then
+// the lanes of one build.
 void shadeBatch(VertexStage stage, const Transforms& xf, const PointLight* light, const vec3* ka,
                 const vec3* kd, const VertexAttribs& in, const uint32_t* indices, int count,
                 VertexOut* out) {
@@ -86,24 +86,29 @@ void shadeBatch(VertexStage stage, const Transforms& xf, const PointLight* light
     }
     if (ka && kd)
         for (int c = 0; c < 3; ++c) u.ka[c] = (*ka)[c], u.kd[c] = (*kd)[c];
-    const AttribArray& position = in.attrib[attrib::Position];
-    const AttribArray& normal = in.attrib[attrib::Normal];
-    for (int k = 0; k < MaxVertexBatch; ++k) {
-        const uint32_t index = indices[k < count ? k : 0];
-        const vec4 p = position.fetch(index);
-        for (int c = 0; c < 4; ++c) u.position[c][k] = p[c];
-        if (stage != VertexStage::Position) {
-            const vec4 n = normal.fetch(index);
-            for (int c = 0; c < 3; ++c) u.normal[c][k] = n[c];
-        }
-    }
-    selectBuild(SGL_LANE_BUILDS(vertexLanes))(stage, u, count, out);
+    VertexLaneBatch batch;
+    fetchLanes<4>(in.attrib[attrib::Position], indices, count, batch.position);
+    if (stage != VertexStage::Position)
+        fetchLanes<3>(in.attrib[attrib::Normal], indices, count, batch.normal);
+    selectBuild(SGL_LANE_BUILDS(vertexLanes))(stage, u, batch, count, out);
 }
 
 }  // namespace
 
-void litVertices(const LitVertexInput& in, int count, VertexOut* out) {
-    selectBuild(SGL_LANE_BUILDS(litVertexLanes))(in, count, out);
+template <int Components>
+void fetchLanes(const AttribArray& a, const uint32_t* indices, int count,
+                float (*out)[MaxVertexBatch]) {
+    for (int k = 0; k < MaxVertexBatch; ++k) {
+        const vec4 v = a.fetch(indices[k < count ? k : 0]);
+        for (int c = 0; c < Components; ++c) out[c][k] = v[c];
+    }
+}
+template void fetchLanes<3>(const AttribArray&, const uint32_t*, int, float (*)[MaxVertexBatch]);
+template void fetchLanes<4>(const AttribArray&, const uint32_t*, int, float (*)[MaxVertexBatch]);
+
+void litVertices(const LitVertexInput& in, const VertexLaneBatch& batch, int count,
+                 VertexOut* out) {
+    selectBuild(SGL_LANE_BUILDS(litVertexLanes))(in, batch, count, out);
 }
 
 void ConstantColorProgram::vertices(const VertexAttribs& in, const uint32_t* indices, int count,
