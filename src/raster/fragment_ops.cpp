@@ -3,6 +3,8 @@
 
 #include <algorithm>
 
+#include "raster/tile_rasterizer.h"
+
 namespace sgl {
 
 FragmentContext FragmentContext::make(const PipelineState& s, const Program& p, Framebuffer& fb) {
@@ -27,6 +29,7 @@ FragmentContext FragmentContext::make(const PipelineState& s, const Program& p, 
     c.blend = s.blend.enabled;
     c.colorWriteAll = s.colorWrite[0] && s.colorWrite[1] && s.colorWrite[2] && s.colorWrite[3];
     c.colorWriteAny = s.colorWrite[0] || s.colorWrite[1] || s.colorWrite[2] || s.colorWrite[3];
+    c.triangleKernel = selectTriangleKernel(c);
     return c;
 }
 

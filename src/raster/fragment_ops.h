@@ -12,6 +12,12 @@
 
 namespace sgl {
 
+struct TriangleSetup;
+struct PixelRect;
+struct FragmentContext;
+/// A build of the triangle kernel (tile_rasterizer.h).
+using TriangleKernel = int (*)(const FragmentContext&, const TriangleSetup&, const PixelRect&);
+
 /// What fragment processing of one draw needs, resolved once per draw.
 struct FragmentContext {
     const PipelineState* state = nullptr;
@@ -31,6 +37,9 @@ struct FragmentContext {
     bool blend = false;
     bool colorWriteAll = true;
     bool colorWriteAny = true;
+    /// The kernel build for this draw's state and the SIMD target at make(); null: chosen per
+    /// triangle.
+    TriangleKernel triangleKernel = nullptr;
 
     static FragmentContext make(const PipelineState& s, const Program& p, Framebuffer& fb);
 };

@@ -2,6 +2,7 @@
 #include "raster/tile_rasterizer.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "raster/limits.h"
@@ -271,42 +272,43 @@ int rasterizePoint(const FragmentContext& ctx, const PointSetup& p, const PixelR
 // ---- The triangle kernel's builds (tile_rasterizer_simd.inc) and the choice between them.
 
 namespace simd_scalar {
-int rasterizeTriangle(const FragmentContext&, const TriangleSetup&, const PixelRect&);
+TriangleKernel triangleKernel(const FragmentContext&, bool cases);
 }
 namespace simd_vector {
-int rasterizeTriangle(const FragmentContext&, const TriangleSetup&, const PixelRect&);
+TriangleKernel triangleKernel(const FragmentContext&, bool cases);
 }
 #if SGL_HAVE_AVX2_BUILD
 namespace simd_avx2 {
-int rasterizeTriangle(const FragmentContext&, const TriangleSetup&, const PixelRect&);
+TriangleKernel triangleKernel(const FragmentContext&, bool cases);
 }
 #endif
 
 namespace {
 
-using TriangleKernel = int (*)(const FragmentContext&, const TriangleSetup&, const PixelRect&);
-
-TriangleKernel kernelOf(SimdTarget t) {
-    switch (t) {
-        case SimdTarget::Scalar:
-            return simd_scalar::rasterizeTriangle;
-        case SimdTarget::Vector:
-            return simd_vector::rasterizeTriangle;
-        case SimdTarget::Avx2:
-        case SimdTarget::Avx512:
-#if SGL_HAVE_AVX2_BUILD
-            return simd_avx2::rasterizeTriangle;
-#else
-            return nullptr;
-#endif
-    }
-    return nullptr;
-}
+std::atomic<bool> kernelCases{true};
 
 }  // namespace
 
-int rasterizeTriangle(const FragmentContext& ctx, const TriangleSetup& t, const PixelRect& rect) {
-    return kernelOf(simdTarget())(ctx, t, rect);
+void setTriangleKernelCases(bool enabled) { kernelCases.store(enabled); }
+
+TriangleKernel selectTriangleKernel(const FragmentContext& ctx) {
+    const bool cases = kernelCases.load(std::memory_order_relaxed);
+    switch (simdTarget()) {
+        case SimdTarget::Scalar:
+            return simd_scalar::triangleKernel(ctx, cases);
+        case SimdTarget::Vector:
+            return simd_vector::triangleKernel(ctx, cases);
+        // avx512 runs the AVX2 kernel: a quad's four doubles fill one AVX2 register (an
+        // AVX-512VL build of the same source measured within 1%).
+        case SimdTarget::Avx2:
+        case SimdTarget::Avx512:
+#if SGL_HAVE_AVX2_BUILD
+            return simd_avx2::triangleKernel(ctx, cases);
+#else
+            break;
+#endif
+    }
+    return simd_scalar::triangleKernel(ctx, cases);
 }
 
 }  // namespace sgl

@@ -12,9 +12,20 @@
 
 namespace sgl {
 
+/// The build of the triangle kernel for a draw in `ctx`'s state: that of the current SIMD
+/// target (util/simd_target.h), and within it the case compiled for the state when there is
+/// one (tile_rasterizer_simd.inc). FragmentContext::make stores it.
+TriangleKernel selectTriangleKernel(const FragmentContext& ctx);
+/// For tests: with false, selectTriangleKernel picks each build's general case, which reads
+/// every choice from the context (it must give the pixels of the cases).
+void setTriangleKernelCases(bool enabled);
+
 /// Rasterizes `t` within `rect` (pixels, inclusive; quads start at even coordinates).
 /// Returns the number of fragments written.
-int rasterizeTriangle(const FragmentContext& ctx, const TriangleSetup& t, const PixelRect& rect);
+inline int rasterizeTriangle(const FragmentContext& ctx, const TriangleSetup& t,
+                             const PixelRect& rect) {
+    return (ctx.triangleKernel ? ctx.triangleKernel : selectTriangleKernel(ctx))(ctx, t, rect);
+}
 int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRect& rect);
 int rasterizePoint(const FragmentContext& ctx, const PointSetup& p, const PixelRect& rect);
 

@@ -106,16 +106,18 @@ SGL_SIMD_INLINE void storeRows(U4 x, void* r0, void* r1) {
 struct VaryingPlan {
     int count = 0;
     bool ready = false;
-    Interpolation mode[MaxVaryings];
+    bool allSmooth = true;  ///< every varying Smooth: apply runs without a branch per varying
+    const Interpolation* mode = nullptr;  ///< the layout's, per varying
     float base[MaxVaryings], d1[MaxVaryings], d2[MaxVaryings];
 
     SGL_SIMD_INLINE void prepareOnce(const VaryingLayout& layout, const TriangleSetup& t) {
         if (ready) return;
         ready = true;
         count = layout.count;
+        mode = layout.interpolation.data();
         for (int v = 0; v < count; ++v) {
             const int k = ShadedVertices::VaryingOffset + v;
-            mode[v] = layout.interpolation[size_t(v)];
+            allSmooth = allSmooth && mode[v] == Interpolation::Smooth;
             if (mode[v] == Interpolation::Flat) {
                 base[v] = t.provoking[k];
                 d1[v] = d2[v] = 0.0f;
@@ -129,34 +131,54 @@ struct VaryingPlan {
 
     SGL_SIMD_INLINE F4 value(int v, F4 p1, F4 p2, F4 s1, F4 s2) const {
         F4 r = F4::splat(base[v]);
-        if (mode[v] == Interpolation::Smooth)
+        if (allSmooth || mode[v] == Interpolation::Smooth)
             r = r + p1 * F4::splat(d1[v]) + p2 * F4::splat(d2[v]);
         else if (mode[v] == Interpolation::NoPerspective)
             r = r + s1 * F4::splat(d1[v]) + s2 * F4::splat(d2[v]);
         return r;
     }
     SGL_SIMD_INLINE void apply(F4 p1, F4 p2, F4 s1, F4 s2, FragmentQuad& quad) const {
+        if (allSmooth) {
+            for (int v = 0; v < count; ++v)
+                (F4::splat(base[v]) + p1 * F4::splat(d1[v]) + p2 * F4::splat(d2[v]))
+                    .store(quad.varyings[v]);
+            return;
+        }
         for (int v = 0; v < count; ++v) value(v, p1, p2, s1, s2).store(quad.varyings[v]);
     }
 };
 
-}  // namespace
+// What a build of the kernel body knows before it runs. The general build (Known = false)
+// reads every choice from the context; the others are the common state of a depth-tested draw
+// (the test and depth writes on, the fast path below, depth func and format fixed), so that
+// the compiler drops the branches and switches of the other cases from the per-quad code.
+// Each gives the pixels of the general build: they differ only in what is a constant.
+template <bool Known, CompareFunc Func = CompareFunc::Less, DepthFormat Fmt = DepthFormat::D24S8,
+          bool Direct = false>
+struct KernelCase {
+    static constexpr bool known = Known;
+    static constexpr CompareFunc func = Func;
+    static constexpr DepthFormat fmt = Fmt;
+    static constexpr bool direct = Direct;  ///< a DirectColor program (known only if Known)
+};
 
-__attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const TriangleSetup& t,
-                                               const PixelRect& rect) {
+template <class K>
+SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const TriangleSetup& t,
+                                          const PixelRect& rect) {
     const PixelRect r = intersect(t.bounds, rect);
     if (r.empty()) return 0;
     Framebuffer& fb = *ctx.framebuffer;
-    const DepthFormat fmt = fb.depthFormat();
+    const DepthFormat fmt = K::known ? K::fmt : fb.depthFormat();
     uint32_t* const depthBuf = fmt != DepthFormat::None ? fb.depthKeys() : nullptr;
     const size_t fbw = size_t(fb.width());
-    const CompareFunc depthFunc = ctx.state->depthFunc;
-    const bool pretest = ctx.depthTest && !ctx.writesDepth;
+    const CompareFunc depthFunc = K::known ? K::func : ctx.state->depthFunc;
+    const bool pretest = K::known || (ctx.depthTest && !ctx.writesDepth);
+    const bool depthWrite = K::known || ctx.depthWrite;
     // The fragment operations done here rather than in processQuad: replace colour and depth,
     // no blending, all channels written, depth from the rasterizer.
-    const bool fast = !ctx.blend && ctx.colorWriteAll && !ctx.writesDepth;
+    const bool fast = K::known || (!ctx.blend && ctx.colorWriteAll && !ctx.writesDepth);
     // A program that is a DirectColor (shader.h) is evaluated here, without fragment().
-    const bool direct = fast && ctx.direct;
+    const bool direct = K::known ? K::direct : fast && ctx.direct;
     const DirectColor& dc = ctx.directColor;
 
     // Depth and colour writes of the lanes in `mask`. A quad inside `rect` (`block`: the tile
@@ -165,22 +187,22 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
     // pixels of the tile outside the scissor are written with what they hold. `stored` is the
     // quad's depth when the depth test loaded it (`haveStored`). Returns the lanes written.
     auto writeQuad = [&](bool block, uint32_t mask, U4 keys, U4 stored, bool haveStored,
-                         U4 packed, int qx, int qy, size_t row0, size_t row1)
-                         SGL_SIMD_INLINE_LAMBDA {
+                         U4 packed, int qx, int qy, size_t row0, size_t row1, uint8_t* crow0,
+                         uint8_t* crow1) SGL_SIMD_INLINE_LAMBDA {
         if (block) {
             const auto lanes = (U4::splat(mask) & U4::of(1, 2, 4, 8)) != U4::splat(0);
             uint32_t* const d0 = depthBuf + row0 + size_t(qx);
             uint32_t* const d1 = depthBuf + row1 + size_t(qx);
-            if (ctx.depthWrite) {
+            if (depthWrite) {
                 if (!haveStored) stored = loadRows(d0, d1);
                 storeRows(select<uint32_t>(lanes, keys, stored), d0, d1);
             }
-            uint8_t* const c0 = fb.color(qx, qy);
-            uint8_t* const c1 = fb.color(qx, qy + 1);
+            uint8_t* const c0 = crow0 + 4 * size_t(qx);
+            uint8_t* const c1 = crow1 + 4 * size_t(qx);
             storeRows(select<uint32_t>(lanes, packed, loadRows(c0, c1)), c0, c1);
             return popcount4(mask);
         }
-        if (ctx.depthWrite) {
+        if (depthWrite) {
             uint32_t k[4];
             keys.store(k);
             for (int i = 0; i < 4; ++i)
@@ -214,22 +236,25 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
         uint32_t mask;
         int qx, qy;
         size_t row0, row1;
+        uint8_t *crow0, *crow1;
         bool block;
     } pending[MaxQuadBatch];
     int batched = 0;
 
     const int qx0 = r.x0 & ~1, qy0 = r.y0 & ~1;
-    // Edge k at the four lanes of the quad at (qx, qy) is E_k(qx, qy) + laneE[k]; stepping by a
-    // quad adds 2 a S (x) or 2 b S (y). All exact (see the top of the file).
-    D4 laneE[3], thr[3];
-    double stepX[3], stepY[3], rowE[3];
+    // Edge k at the four lanes of the quad at (qx, qy): rowE[k] holds them at (qx0, qy), and
+    // stepping by a quad adds 2 a S (x) or 2 b S (y) to every lane. The lane values are
+    // integers, and so are all their sums and multiples here, so every order of adding them
+    // gives the same doubles (see the top of the file).
+    D4 thr[3], stepX[3], stepY[3], rowE[3];
     for (int k = 0; k < 3; ++k) {
         const double dx = double(t.a[k] * S), dy = double(t.b[k] * S);
-        laneE[k] = D4::of(0.0, dx, dy, dx + dy);
         thr[k] = D4::splat(double(-t.bias[k]));  // E + bias >= 0  <=>  E >= -bias
-        stepX[k] = 2.0 * dx;
-        stepY[k] = 2.0 * dy;
-        rowE[k] = double(t.a[k] * (qx0 * S + Half) + t.b[k] * (qy0 * S + Half) + t.c[k]);
+        stepX[k] = D4::splat(2.0 * dx);
+        stepY[k] = D4::splat(2.0 * dy);
+        rowE[k] = D4::splat(double(t.a[k] * (qx0 * S + Half) + t.b[k] * (qy0 * S + Half) +
+                                   t.c[k])) +
+                  D4::of(0.0, dx, dy, dx + dy);
     }
     const D4 invArea2 = D4::splat(t.invArea2);
     const D4 z0 = D4::splat(t.z[0]), dz1 = D4::splat(t.z[1] - t.z[0]),
@@ -249,19 +274,22 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
             packUnorm8(quads[b].gl_FragColor, px);
             const U4 packed = U4::load(reinterpret_cast<const uint32_t*>(px));
             written += writeQuad(pq.block, mask, pq.keys, pq.stored, pretest, packed, pq.qx, pq.qy,
-                                 pq.row0, pq.row1);
+                                 pq.row0, pq.row1, pq.crow0, pq.crow1);
         }
         batched = 0;
     };
     for (int qy = qy0; qy <= r.y1; qy += 2) {
-        double qe[3] = {rowE[0], rowE[1], rowE[2]};
-        for (int k = 0; k < 3; ++k) rowE[k] += stepY[k];
+        D4 qe[3] = {rowE[0], rowE[1], rowE[2]};
+        for (int k = 0; k < 3; ++k) rowE[k] = rowE[k] + stepY[k];
         // Lanes outside the rectangle (tile, viewport, scissor) are not covered.
         uint32_t rowMask = 0xf;
         if (qy < r.y0) rowMask &= 0b1100;
         if (qy + 1 > r.y1) rowMask &= 0b0011;
         const bool rowInRect = qy >= rect.y0 && qy + 1 <= rect.y1;
         const size_t row0 = size_t(qy) * fbw, row1 = row0 + fbw;
+        // Colour rows of the quads written as blocks (only in a row inside the rectangle).
+        uint8_t* const crow0 = rowInRect ? fb.colorRow(qy) : nullptr;
+        uint8_t* const crow1 = rowInRect ? fb.colorRow(qy + 1) : nullptr;
         const F4 fragY = F4::splat(float(qy)) + laneY;
         // The row in runs of up to 32 quads: first the coverage of every quad of the run,
         // without a branch per quad (on small triangles such branches are mispredicted about
@@ -269,16 +297,14 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
         // values are the run's start plus j steps: integers, so the same doubles as the sums.
         for (int sx = qx0; sx <= r.x1; sx += 64) {
             const int n = std::min(32, ((r.x1 - sx) >> 1) + 1);
-            const double start[3] = {qe[0], qe[1], qe[2]};
+            const D4 start[3] = {qe[0], qe[1], qe[2]};
             uint8_t masks[32];
             uint32_t covered = 0;
             for (int j = 0; j < n; ++j) {
-                const D4 e0 = D4::splat(qe[0]) + laneE[0];
-                const D4 e1 = D4::splat(qe[1]) + laneE[1];
-                const D4 e2 = D4::splat(qe[2]) + laneE[2];
-                for (int k = 0; k < 3; ++k) qe[k] += stepX[k];
                 const uint32_t m =
-                    movemask((e0 >= thr[0]) & (e1 >= thr[1]) & (e2 >= thr[2])) & rowMask;
+                    movemask((qe[0] >= thr[0]) & (qe[1] >= thr[1]) & (qe[2] >= thr[2])) &
+                    rowMask;
+                for (int k = 0; k < 3; ++k) qe[k] = qe[k] + stepX[k];
                 masks[j] = uint8_t(m);
                 covered |= uint32_t(m != 0) << j;
             }
@@ -297,10 +323,10 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
                 covered &= covered - 1;
                 const int qx = sx + 2 * j;
                 uint32_t mask = masks[j];
-                const double dj = double(j);
-                const D4 e0 = D4::splat(start[0] + dj * stepX[0]) + laneE[0];
-                const D4 e1 = D4::splat(start[1] + dj * stepX[1]) + laneE[1];
-                const D4 e2 = D4::splat(start[2] + dj * stepX[2]) + laneE[2];
+                const D4 dj = D4::splat(double(j));
+                const D4 e0 = start[0] + dj * stepX[0];
+                const D4 e1 = start[1] + dj * stepX[1];
+                const D4 e2 = start[2] + dj * stepX[2];
                 // All four pixels in this thread's tile: the quad may be read and written as a
                 // block (no pixel is outside the framebuffer or in another thread's tile).
                 const bool block = rowInRect && qx >= rect.x0 && qx + 1 <= rect.x1;
@@ -354,8 +380,8 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
                                                  : F4::splat(dc.constant[c]);
                         packed = packChannels(ch);
                     }
-                    written +=
-                        writeQuad(block, mask, keys, stored, pretest, packed, qx, qy, row0, row1);
+                    written += writeQuad(block, mask, keys, stored, pretest, packed, qx, qy,
+                                         row0, row1, crow0, crow1);
                     continue;
                 }
                 if (!quadsReady) {
@@ -391,13 +417,42 @@ __attribute__((flatten)) int rasterizeTriangle(const FragmentContext& ctx, const
                 }
                 // gl_FragDepth is not preset: the fast path runs only for programs that do not
                 // write depth, and an output is never read.
-                pending[batched] = {keys, stored, mask, qx, qy, row0, row1, block};
+                pending[batched] = {keys, stored, mask, qx, qy, row0, row1, crow0, crow1, block};
                 if (++batched == MaxQuadBatch) shadeBatch();
             }
         }
     }
     if (batched) shadeBatch();
     return written;
+}
+
+template <class K>
+__attribute__((flatten, noinline)) int rasterizeTriangleBuild(const FragmentContext& ctx,
+                                                              const TriangleSetup& t,
+                                                              const PixelRect& rect) {
+    return rasterizeTriangleCase<K>(ctx, t, rect);
+}
+
+}  // namespace
+
+TriangleKernel triangleKernel(const FragmentContext& ctx, bool cases) {
+    const bool common = cases && ctx.depthTest && ctx.depthWrite && !ctx.writesDepth &&
+                        !ctx.blend && ctx.colorWriteAll &&
+                        ctx.framebuffer->depthFormat() == DepthFormat::D24S8;
+    if (common) {
+        constexpr DepthFormat D24 = DepthFormat::D24S8;
+        switch (ctx.state->depthFunc) {
+            case CompareFunc::Less:
+                return ctx.direct ? rasterizeTriangleBuild<KernelCase<true, CompareFunc::Less, D24, true>>
+                                  : rasterizeTriangleBuild<KernelCase<true, CompareFunc::Less>>;
+            case CompareFunc::LessEqual:
+                return ctx.direct
+                           ? rasterizeTriangleBuild<KernelCase<true, CompareFunc::LessEqual, D24, true>>
+                           : rasterizeTriangleBuild<KernelCase<true, CompareFunc::LessEqual>>;
+            default: break;
+        }
+    }
+    return rasterizeTriangleBuild<KernelCase<false>>;
 }
 
 }  // namespace sgl::SGL_SIMD_NS

@@ -244,12 +244,33 @@ SGL_SIMD_INLINE Lanes<T> max(Lanes<T> a, Lanes<T> b) {
     return select<T>(a < b, b, a);
 }
 
-/// x clamped to [0, 1] with NaN going to 0: x > 0 ? (x < 1 ? x : 1) : 0.
+/// x clamped to [0, 1] with NaN going to 0: x > 0 ? (x < 1 ? x : 1) : 0. On x86 that is
+/// exactly MAXPS(x, 0) then MINPS(., 1): MAX(a, b) is a > b ? a : b and MIN(a, b) is
+/// a < b ? a : b, each returning b when either is NaN (and +0 for max(-0, +0)).
 template <class T>
 SGL_SIMD_INLINE Lanes<T> clamp01(Lanes<T> x) {
     const Lanes<T> zero = Lanes<T>::splat(T(0)), one = Lanes<T>::splat(T(1));
     return select<T>(x > zero, select<T>(x < one, x, one), zero);
 }
+#if !SGL_SIMD_SCALAR && defined(__SSE2__)
+SGL_SIMD_INLINE F4 clamp01(F4 x) {
+    const __m128 t = _mm_max_ps((__m128)x.v, _mm_setzero_ps());
+    return {(F4::Raw)_mm_min_ps(t, _mm_set1_ps(1.0f))};
+}
+SGL_SIMD_INLINE D4 clamp01(D4 x) {
+#if defined(__AVX__)
+    const __m256d t = _mm256_max_pd((__m256d)x.v, _mm256_setzero_pd());
+    return {(D4::Raw)_mm256_min_pd(t, _mm256_set1_pd(1.0))};
+#else
+    __m128d h[2];
+    std::memcpy(h, &x.v, sizeof h);
+    for (__m128d& v : h) v = _mm_min_pd(_mm_max_pd(v, _mm_setzero_pd()), _mm_set1_pd(1.0));
+    D4 r;
+    std::memcpy(&r.v, h, sizeof h);
+    return r;
+#endif
+}
+#endif
 
 /// std::nearbyint in the default rounding mode (to nearest, ties to even) for 0 <= x < 2^52:
 /// adding 2^52 leaves no fraction bits, so the addition itself rounds; subtracting it back is

@@ -55,6 +55,7 @@ struct Scene {
     bool depthTest = true, depthWrite = true, blend = false, colorMask = false;
     bool offset = false, scissor = false, discard = false;
     bool phong = false;  ///< BlinnPhongProgram (batched fragmentQuads) instead of the probe
+    bool lambert = false;  ///< GouraudLambertProgram (a DirectColor: no fragment())
     Interpolation interpolation = Interpolation::Smooth;
 };
 
@@ -107,7 +108,11 @@ Rendered render(const Scene& sc) {
     BlinnPhongProgram phong;
     phong.light = {vec3(1.5f, 2.0f, 0.5f), 11.0f};
     phong.shininess = 32.0f;
-    const Program& used = sc.phong ? static_cast<const Program&>(phong) : prog;
+    GouraudLambertProgram lambert;
+    lambert.light = phong.light;
+    const Program& used = sc.phong     ? static_cast<const Program&>(phong)
+                          : sc.lambert ? static_cast<const Program&>(lambert)
+                                       : prog;
     const Result<DrawStats> s = r.draw(fb, st, used, harness::makeAttribs(pos, &col), dc);
     EXPECT_TRUE(s.ok());
     Rendered out;
@@ -161,6 +166,9 @@ std::vector<Scene> scenes() {
     s = {};
     s.phong = true;
     v.push_back(s);
+    s = {};
+    s.lambert = true;
+    v.push_back(s);
     return v;
 }
 
@@ -192,6 +200,43 @@ TEST_F(SimdBuilds, EveryBuildGivesTheScalarPixels) {
             EXPECT_TRUE(r.depth == ref.depth) << "scene " << i << ", " << simdTargetName(t);
         }
     }
+}
+
+// The kernel's cases compiled for common states (depth test and writes on, D24S8, Less or
+// LessEqual, the fast path, with and without a DirectColor program) against the general case,
+// which reads the same choices from the context, in every build.
+TEST_F(SimdBuilds, KernelCasesGiveTheGeneralPixels) {
+    std::vector<Scene> cased;
+    for (CompareFunc c : {CompareFunc::Less, CompareFunc::LessEqual})
+        for (int program = 0; program < 3; ++program) {
+            Scene s;
+            s.func = c;
+            s.phong = program == 1;
+            s.lambert = program == 2;
+            cased.push_back(s);
+        }
+    Scene s;
+    s.offset = true;
+    cased.push_back(s);
+    s = {};
+    s.scissor = true;
+    s.lambert = true;
+    cased.push_back(s);
+    for (SimdTarget t : {SimdTarget::Scalar, SimdTarget::Vector, SimdTarget::Avx2}) {
+        if (!simdTargetSupported(t)) continue;
+        ASSERT_TRUE(setSimdTarget(t));
+        for (size_t i = 0; i < cased.size(); ++i) {
+            setTriangleKernelCases(false);
+            const Rendered general = render(cased[i]);
+            setTriangleKernelCases(true);
+            const Rendered r = render(cased[i]);
+            EXPECT_GT(general.fragments, 1000u) << "scene " << i;
+            EXPECT_EQ(r.fragments, general.fragments) << "scene " << i << ", " << simdTargetName(t);
+            EXPECT_TRUE(r.color == general.color) << "scene " << i << ", " << simdTargetName(t);
+            EXPECT_TRUE(r.depth == general.depth) << "scene " << i << ", " << simdTargetName(t);
+        }
+    }
+    setTriangleKernelCases(true);
 }
 
 TEST_F(SimdBuilds, SelectionFollowsSupport) {
