@@ -282,9 +282,15 @@ void Renderer::emitTriangle(const float* const (&v)[3], const PostVertex* const 
     // Facing from the polygon's signed area in window coordinates (y up: CCW is positive),
     // GL 4.6 §14.6.1 (14.8).
     double area = 0.0;
-    for (int i = 0; i < poly.count; ++i) {
-        const int j = i + 1 < poly.count ? i + 1 : 0;
-        area += w[i].x * w[j].y - w[j].x * w[i].y;
+    if (poly.count == 3) {  // the loop below, unrolled for the common unclipped triangle
+        area += w[0].x * w[1].y - w[1].x * w[0].y;
+        area += w[1].x * w[2].y - w[2].x * w[1].y;
+        area += w[2].x * w[0].y - w[0].x * w[2].y;
+    } else {
+        for (int i = 0; i < poly.count; ++i) {
+            const int j = i + 1 < poly.count ? i + 1 : 0;
+            area += w[i].x * w[j].y - w[j].x * w[i].y;
+        }
     }
     if (area == 0.0) {
         ++stats.culled;
@@ -305,7 +311,12 @@ void Renderer::emitTriangle(const float* const (&v)[3], const PostVertex* const 
     if (mode == PolygonMode::Fill) {
         // Fan-triangulate the clipped polygon.
         for (int i = 1; i + 1 < poly.count; ++i) {
-            const WindowVertex tw[3] = {w[0], w[i], w[i + 1]};
+            // Vertices 0, i, i + 1: for the first triangle (all of an unclipped one) they are
+            // w[0 .. 2] as they lie.
+            WindowVertex fan[3];
+            if (i > 1) fan[0] = w[0], fan[1] = w[i], fan[2] = w[i + 1];
+            const WindowVertex(&tw)[3] =
+                i == 1 ? *reinterpret_cast<const WindowVertex(*)[3]>(w) : fan;
             const float* const tv[3] = {poly.v[0], poly.v[i], poly.v[i + 1]};
             TriangleSetup t;
             bool triCcw;

@@ -68,15 +68,6 @@ PixelRect centresIn(int64_t xLo, int64_t xHi, int64_t yLo, int64_t yHi) {
 
 }  // namespace
 
-bool edgeIncludesCentres(int64_t dx, int64_t dy) {
-    // Counter-clockwise in y-up window coordinates: the interior is to the left of each
-    // edge. A "left" edge (interior on its +x side) runs downwards, dy < 0; a "bottom" edge
-    // (horizontal, interior above) runs towards +x. Those two kinds own the centres on them,
-    // which gives every centre on a shared edge to exactly one of the two triangles. This is
-    // Mesa llvmpipe's rule in GL window coordinates (D3D's top-left rule seen with y down).
-    return dy < 0 || (dy == 0 && dx > 0);
-}
-
 // Snapped coordinates are below 2 * GuardBandPixels * SubPixelScale in magnitude (snappable),
 // so edge coefficients, their differences, fit TriangleSetup's 32-bit a and b.
 static_assert(2.0 * (2.0 * GuardBandPixels * double(SubPixelScale)) < 2147483648.0);

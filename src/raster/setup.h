@@ -84,7 +84,13 @@ struct PointSetup {
 /// The fill rule, in window coordinates (y up), for an edge of a counter-clockwise triangle
 /// running (dx, dy): true when pixel centres exactly on it are inside. Left edges and bottom
 /// edges include their centres; right and top edges do not.
-bool edgeIncludesCentres(int64_t dx, int64_t dy);
+///
+/// Counter-clockwise in y-up window coordinates: the interior is to the left of each edge. A
+/// "left" edge (interior on its +x side) runs downwards, dy < 0; a "bottom" edge (horizontal,
+/// interior above) runs towards +x. Those two kinds own the centres on them, which gives every
+/// centre on a shared edge to exactly one of the two triangles. This is Mesa llvmpipe's rule in
+/// GL window coordinates (D3D's top-left rule seen with y down).
+inline bool edgeIncludesCentres(int64_t dx, int64_t dy) { return dy < 0 || (dy == 0 && dx > 0); }
 
 /// What a triangle is set up for: rasterization, or only its edge functions and depth plane
 /// (polygon offset for a triangle drawn as lines or points, whatever pixels it covers).
