@@ -222,15 +222,16 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
     // Quads for fragment() on the fast path are shaded in batches of up to MaxQuadBatch
     // (Program::fragmentQuads): they are of one triangle, so they do not overlap, and writing
     // each after its batch is shaded gives the pixels of shading and writing one at a time.
-    // `quads[0]` also serves the processQuad path, one quad at a time. They are initialised
-    // at the first quad that needs them: a DirectColor draw never does, and initialising four
-    // quads (their vec4 members are zeroed) was ~half a kilobyte of stores per triangle call.
+    // `quads[0]` also serves the processQuad path, one quad at a time. Each is initialised at
+    // its first use in the call: a DirectColor draw never initialises one, and a triangle
+    // with one or two quads in this tile (most of a million-triangle mesh) only those
+    // (a FragmentQuad is ~700 bytes, all zeroed).
     union QuadStore {
         QuadStore() {}
         FragmentQuad q[MaxQuadBatch];
     } store;
     FragmentQuad* const quads = store.q;
-    bool quadsReady = false;
+    int quadsReady = 0;  // quads[0 .. quadsReady) are initialised
     struct Pending {
         U4 keys, stored;
         uint32_t mask;
@@ -384,14 +385,13 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
                                          row0, row1, crow0, crow1);
                     continue;
                 }
-                if (!quadsReady) {
-                    for (int k = 0; k < MaxQuadBatch; ++k) {
-                        quads[k] = FragmentQuad{};  // trivial: starts the member's lifetime
-                        quads[k].gl_FrontFacing = t.frontFacing;
-                    }
-                    quadsReady = true;
+                const int slot = fast ? batched : 0;
+                if (slot == quadsReady) {  // the slot's first use in this call
+                    quads[slot] = FragmentQuad{};  // trivial: starts the member's lifetime
+                    quads[slot].gl_FrontFacing = t.frontFacing;
+                    ++quadsReady;
                 }
-                FragmentQuad& quad = quads[fast ? batched : 0];
+                FragmentQuad& quad = quads[slot];
                 plan.apply(p1, p2, s1, s2, quad);
                 // gl_FragCoord for programs that read it, and always for processQuad, which
                 // presets gl_FragDepth from its z.
