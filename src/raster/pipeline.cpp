@@ -119,8 +119,19 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
     }
 
     // Primitive assembly: invalid slots are mapped to a vertex past the end and dropped below.
-    assemblePrimitives(topology, state.provokingVertex, elements_, primitives_);
-    stats.primitives = primitives_.size() + missing;
+    // Independent triangles are formed from the slots as the front end reaches them.
+    const bool slotTriangles = topology == Topology::Triangles;
+    const bool lastProvoking = state.provokingVertex == ProvokingVertex::Last;
+    if (slotTriangles)
+        primitives_.clear();
+    else
+        assemblePrimitives(topology, state.provokingVertex, elements_, primitives_);
+    auto primitiveAt = [&](size_t i) {
+        return slotTriangles ? assembledTriangle(elements_.data(), i, lastProvoking)
+                             : primitives_[i];
+    };
+    const size_t primitiveTotal = slotTriangles ? elements_.size() / 3 : primitives_.size();
+    stats.primitives = primitiveTotal + missing;
     stats.invalid = missing;
 
     Batch b;
@@ -171,7 +182,7 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
     // The front end in batches: each batch's primitives are clipped and set up in parallel
     // chunks, each chunk bins its own commands, then the tiles are rasterized replaying the
     // chunks in order. Painter's mode keeps the whole draw in one chunk, sorted.
-    const size_t n = primitives_.size();
+    const size_t n = primitiveTotal;
     for (size_t begin = 0; begin < n;) {
         const size_t end = b.deferAll ? n : std::min(n, begin + BatchPrimitives);
         const uint32_t count =
@@ -191,7 +202,7 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
                 // The vertex records of the primitive PostAhead places on: a mesh's indices
                 // jump about, and their misses would otherwise stall each primitive's setup.
                 if (i + PostAhead < last) {
-                    const AssembledPrimitive& ahead = primitives_[i + PostAhead];
+                    const AssembledPrimitive ahead = primitiveAt(i + PostAhead);
                     for (int j = 0; j < nv; ++j)
                         if (ahead.v[j] < slots) __builtin_prefetch(&post_[ahead.v[j]]);
                 }
@@ -202,7 +213,7 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
                 const TriangleSetup* out = k.triangles.data() + k.triangles.size();
                 for (size_t o = 0; o < sizeof(TriangleSetup); o += CacheLine)
                     prefetchForWrite(out, WriteAhead * sizeof(TriangleSetup) + o);
-                setupPrimitive(primitives_[i], nv, vertexEdgeFlags, b, k);
+                setupPrimitive(primitiveAt(i), nv, vertexEdgeFlags, b, k);
             }
             k.binner.resize(fb.width(), fb.height());
             binChunk(k, b.deferAll);
@@ -443,7 +454,7 @@ bool hiddenBehind(const TriangleSetup& t, uint32_t bound, bool lessEqual, DepthF
     const double scale =
         std::abs(t.z[0]) + std::abs(t.z[1]) + std::abs(t.z[2]) + std::abs(t.depthOffset);
     if (!std::isfinite(scale)) return false;
-    const double margin = std::ldexp(scale, -40);
+    const double margin = scale * 0x1p-40;  // ldexp(scale, -40): both are x 2^-40 rounded once
     const double nearestZ = std::min({t.z[0], t.z[1], t.z[2]}) + t.depthOffset - margin;
     const int64_t nearest = int64_t(depthToKey(fmt, nearestZ)) - 1;
     return lessEqual ? nearest > int64_t(bound) : nearest >= int64_t(bound);

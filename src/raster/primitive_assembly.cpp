@@ -63,8 +63,8 @@ void assemblePrimitives(Topology topology, ProvokingVertex provoking,
             break;
         case Topology::Triangles:
             out.reserve(n / 3);
-            for (size_t i = 0; i + 2 < n; i += 3)
-                tri(s[i], s[i + 1], s[i + 2], last ? s[i + 2] : s[i]);
+            for (size_t i = 0; i + 3 <= n; i += 3)
+                out.push_back(assembledTriangle(s.data(), i / 3, last));
             break;
         case Topology::TriangleStrip:
             // Odd triangles swap their first two vertices so that all keep one winding;

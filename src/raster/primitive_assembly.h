@@ -27,6 +27,15 @@ int verticesPerPrimitive(Topology t);
 /// Number of primitives `n` vertices of a topology form (GL 4.6 §10.1).
 uint64_t primitiveCount(Topology t, uint64_t n);
 
+/// Triangle i of independent triangles (Topology::Triangles) over `slots`: elements 3i, 3i + 1,
+/// 3i + 2, provoking the last or the first. The front end forms these on the fly from the
+/// slots rather than reading them from assemblePrimitives' array (a copy of 20 bytes per
+/// triangle, written by one thread: 8 ms a frame on a million triangles).
+inline AssembledPrimitive assembledTriangle(const uint32_t* slots, size_t i, bool lastProvoking) {
+    const uint32_t* s = slots + 3 * i;
+    return {{s[0], s[1], s[2]}, lastProvoking ? s[2] : s[0], 7};
+}
+
 /// Assembles `slots` (one per element of the draw, in draw order) into primitives.
 /// Incomplete trailing primitives are ignored, as GL does.
 void assemblePrimitives(Topology topology, ProvokingVertex provoking,
