@@ -98,6 +98,27 @@ void shadeBatch(VertexStage stage, const Transforms& xf, const PointLight* light
 template <int Components>
 void fetchLanes(const AttribArray& a, const uint32_t* indices, int count,
                 float (*out)[MaxVertexBatch]) {
+    // Float arrays of at least Components - 1 components (positions of 3 or 4, normals of 3),
+    // read with fixed-size copies: what fetch() returns for them, without its per-vertex
+    // branches and variable-length copy.
+    if (a.data && a.type == AttribType::Float && a.size >= Components - 1 && a.size <= 4) {
+        const size_t step = a.stride != 0 ? size_t(a.stride) : size_t(a.size) * sizeof(float);
+        const auto* base = static_cast<const unsigned char*>(a.data);
+        constexpr float Missing[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+        const bool full = a.size >= Components;
+        for (int k = 0; k < MaxVertexBatch; ++k) {
+            const unsigned char* p = base + size_t(indices[k < count ? k : 0]) * step;
+            float v[Components];
+            std::memcpy(v, p, (Components - 1) * sizeof(float));
+            if (full)
+                std::memcpy(v + Components - 1, p + (Components - 1) * sizeof(float),
+                            sizeof(float));
+            else
+                v[Components - 1] = Missing[Components - 1];
+            for (int c = 0; c < Components; ++c) out[c][k] = v[c];
+        }
+        return;
+    }
     for (int k = 0; k < MaxVertexBatch; ++k) {
         const vec4 v = a.fetch(indices[k < count ? k : 0]);
         for (int c = 0; c < Components; ++c) out[c][k] = v[c];

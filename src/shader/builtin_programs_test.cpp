@@ -215,7 +215,7 @@ TEST(BuiltinVertices, BatchesEqualVertexInEveryBuild) {
     std::mt19937 rng(99);
     std::uniform_real_distribution<float> u(-1.0f, 1.0f);
     constexpr uint32_t Count = 997;
-    std::vector<float> p3, p4, nrm;
+    std::vector<float> p2, p3, p4, nrm, interleaved;
     const vec3 lightEye(1.5f, 2.0f, 0.5f);
     const mat4 eyeFromObject = translate(vec3(0.1f, -0.2f, -4.0f)) *
                                rotateRadians(0.7f, vec3(0.3f, 1.0f, 0.2f)) *
@@ -230,6 +230,11 @@ TEST(BuiltinVertices, BatchesEqualVertexInEveryBuild) {
         }
         for (int c = 0; c < 3; ++c) p3.push_back(p[c]), nrm.push_back(n[c]);
         for (int c = 0; c < 4; ++c) p4.push_back(p[c]);
+        for (int c = 0; c < 2; ++c) p2.push_back(p[c]);
+        // Position (3), normal (3) and a padding float per vertex: a stride of 28 bytes.
+        for (int c = 0; c < 3; ++c) interleaved.push_back(p[c]);
+        for (int c = 0; c < 3; ++c) interleaved.push_back(n[c]);
+        interleaved.push_back(-7.0f);
     }
     const Transforms xf =
         Transforms::from(perspectiveRadians(0.8f, 1.5f, 0.1f, 100.0f), eyeFromObject);
@@ -242,16 +247,28 @@ TEST(BuiltinVertices, BatchesEqualVertexInEveryBuild) {
     lambert.kd = vec3(0.8f, 0.7f, 0.6f);
     BlinnPhongProgram phong;
     phong.xf = xf;
-    for (int size : {3, 4}) {
+    // 2, 3 and 4-component positions; then (5) one interleaved array with a stride, and (6) a
+    // current normal with no array.
+    for (int size : {2, 3, 4, 5, 6}) {
         VertexAttribs in;
         in.vertexCount = Count;
-        in.attrib[attrib::Position] = {size == 3 ? p3.data() : p4.data(), AttribType::Float, size};
+        const float* pos = size == 2 ? p2.data() : size == 4 ? p4.data() : p3.data();
+        in.attrib[attrib::Position] = {pos, AttribType::Float, std::min(size, 4)};
         in.attrib[attrib::Normal] = {nrm.data(), AttribType::Float, 3};
+        if (size == 5) {
+            in.attrib[attrib::Position] = {interleaved.data(), AttribType::Float, 3, 28};
+            in.attrib[attrib::Normal] = {interleaved.data() + 3, AttribType::Float, 3, 28};
+        }
+        if (size >= 5) in.attrib[attrib::Position].size = 3;
+        if (size == 6) {
+            in.attrib[attrib::Normal].data = nullptr;
+            in.attrib[attrib::Normal].constant = vec4(0.2f, -0.6f, 0.7f, 0.0f);
+        }
         for (SimdTarget t :
              {SimdTarget::Scalar, SimdTarget::Vector, SimdTarget::Avx2, SimdTarget::Avx512}) {
             if (!simdTargetSupported(t)) continue;
             for (int batch = 1; batch <= MaxVertexBatch; ++batch) {
-                SCOPED_TRACE(testing::Message() << size << "-component positions");
+                SCOPED_TRACE(testing::Message() << "position case " << size);
                 checkVertexBatches(constant, in, t, batch);
                 checkVertexBatches(lambert, in, t, batch);
                 checkVertexBatches(phong, in, t, batch);
