@@ -45,11 +45,11 @@ SGL_SIMD_INLINE U4 depthKeys(DepthFormat fmt, D4 z) {
     // even, as nearbyint), whose bit pattern is 0x4330'0000'0000'0000 + n.
     switch (fmt) {
         case DepthFormat::D16:
-            return convert<uint32_t>(bitcast<uint64_t>(z * D4::splat(65535.0) +
-                                                       D4::splat(4503599627370496.0)));
+            return lowHalves(bitcast<uint64_t>(z * D4::splat(65535.0) +
+                                               D4::splat(4503599627370496.0)));
         case DepthFormat::D24S8:
-            return convert<uint32_t>(bitcast<uint64_t>(z * D4::splat(16777215.0) +
-                                                       D4::splat(4503599627370496.0)));
+            return lowHalves(bitcast<uint64_t>(z * D4::splat(16777215.0) +
+                                               D4::splat(4503599627370496.0)));
         case DepthFormat::D32F: return bitcast<uint32_t>(convert<float>(z));
         case DepthFormat::None: break;
     }
@@ -153,14 +153,19 @@ struct VaryingPlan {
 // (the test and depth writes on, the fast path below, depth func and format fixed), so that
 // the compiler drops the branches and switches of the other cases from the per-quad code.
 // Each gives the pixels of the general build: they differ only in what is a constant.
+// Direct (known only if Known): 0, a program with fragment(); 1, a DirectColor of constants
+// only (no varying is read, so no interpolation weights either); 2, a DirectColor that copies
+// varyings.
 template <bool Known, CompareFunc Func = CompareFunc::Less, DepthFormat Fmt = DepthFormat::D24S8,
-          bool Direct = false>
+          int Direct = 0>
 struct KernelCase {
     static constexpr bool known = Known;
     static constexpr CompareFunc func = Func;
     static constexpr DepthFormat fmt = Fmt;
-    static constexpr bool direct = Direct;  ///< a DirectColor program (known only if Known)
+    static constexpr bool direct = Direct != 0;
+    static constexpr bool directConstant = Direct == 1;
 };
+
 
 template <class K>
 SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const TriangleSetup& t,
@@ -189,7 +194,7 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
     auto writeQuad = [&](bool block, uint32_t mask, U4 keys, U4 stored, bool haveStored,
                          U4 packed, int qx, int qy, size_t row0, size_t row1, uint8_t* crow0,
                          uint8_t* crow1) SGL_SIMD_INLINE_LAMBDA {
-        if (block) {
+        if (block) [[likely]] {
             const auto lanes = (U4::splat(mask) & U4::of(1, 2, 4, 8)) != U4::splat(0);
             uint32_t* const d0 = depthBuf + row0 + size_t(qx);
             uint32_t* const d1 = depthBuf + row1 + size_t(qx);
@@ -217,8 +222,12 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
     };
 
     VaryingPlan plan;
-    const bool persp = ctx.smoothVaryings, linear = ctx.linearVaryings;
-    const bool needQ = persp || ctx.readsFragCoord || !fast;
+    // The weights a quad needs: perspective (persp) and screen-space (linear) for varyings,
+    // and q = sum l_k / w_k for those and for gl_FragCoord.w; a DirectColor reads no
+    // gl_FragCoord, and one of constants no varying.
+    const bool persp = !K::directConstant && ctx.smoothVaryings;
+    const bool linear = !K::directConstant && ctx.linearVaryings;
+    const bool needQ = persp || (!direct && (ctx.readsFragCoord || !fast));
     // Quads for fragment() on the fast path are shaded in batches of up to MaxQuadBatch
     // (Program::fragmentQuads): they are of one triangle, so they do not overlap, and writing
     // each after its batch is shaded gives the pixels of shading and writing one at a time.
@@ -341,7 +350,7 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
                 U4 keys = U4::splat(0), stored = U4::splat(0);
                 if (pretest) {
                     keys = depthKeys(fmt, depth);
-                    if (block) {
+                    if (block) [[likely]] {
                         stored =
                             loadRows(depthBuf + row0 + size_t(qx), depthBuf + row1 + size_t(qx));
                     } else {
@@ -374,7 +383,7 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
                 // after fragment() below.
                 if (direct) {
                     U4 packed = U4::splat(ctx.directPacked);
-                    if (dc.count > 0) {
+                    if (!K::directConstant && dc.count > 0) {
                         F4 ch[4];
                         for (int c = 0; c < 4; ++c)
                             ch[c] = c < dc.count ? plan.value(dc.first + c, p1, p2, s1, s2)
@@ -441,14 +450,22 @@ TriangleKernel triangleKernel(const FragmentContext& ctx, bool cases) {
                         ctx.framebuffer->depthFormat() == DepthFormat::D24S8;
     if (common) {
         constexpr DepthFormat D24 = DepthFormat::D24S8;
+        const int direct = !ctx.direct ? 0 : ctx.directColor.count == 0 ? 1 : 2;
         switch (ctx.state->depthFunc) {
             case CompareFunc::Less:
-                return ctx.direct ? rasterizeTriangleBuild<KernelCase<true, CompareFunc::Less, D24, true>>
-                                  : rasterizeTriangleBuild<KernelCase<true, CompareFunc::Less>>;
+                switch (direct) {
+                    case 1: return rasterizeTriangleBuild<KernelCase<true, CompareFunc::Less, D24, 1>>;
+                    case 2: return rasterizeTriangleBuild<KernelCase<true, CompareFunc::Less, D24, 2>>;
+                    default: return rasterizeTriangleBuild<KernelCase<true, CompareFunc::Less>>;
+                }
             case CompareFunc::LessEqual:
-                return ctx.direct
-                           ? rasterizeTriangleBuild<KernelCase<true, CompareFunc::LessEqual, D24, true>>
-                           : rasterizeTriangleBuild<KernelCase<true, CompareFunc::LessEqual>>;
+                switch (direct) {
+                    case 1:
+                        return rasterizeTriangleBuild<KernelCase<true, CompareFunc::LessEqual, D24, 1>>;
+                    case 2:
+                        return rasterizeTriangleBuild<KernelCase<true, CompareFunc::LessEqual, D24, 2>>;
+                    default: return rasterizeTriangleBuild<KernelCase<true, CompareFunc::LessEqual>>;
+                }
             default: break;
         }
     }

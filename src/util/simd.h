@@ -183,6 +183,19 @@ SGL_SIMD_INLINE Lanes<U> convert(Lanes<T> a) {
 #endif
 }
 
+/// The low 32 bits of each 64-bit lane: convert<uint32_t>(a) (truncation), as one shuffle of
+/// the 32-bit halves where the lanes are a vector (little-endian: lane i's low half is half 2i).
+SGL_SIMD_INLINE U4 lowHalves(UL4 a) {
+#if !SGL_SIMD_SCALAR && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    typedef uint32_t Halves __attribute__((vector_size(32)));
+    Halves h;
+    std::memcpy(&h, &a.v, sizeof h);
+    return {__builtin_shufflevector(h, h, 0, 2, 4, 6)};
+#else
+    return convert<uint32_t>(a);
+#endif
+}
+
 /// m ? a : b per lane; m lanes are all ones or all zeros.
 template <class T>
 SGL_SIMD_INLINE Lanes<T> select(typename Lanes<T>::Mask m, Lanes<T> a, Lanes<T> b) {

@@ -56,6 +56,7 @@ struct Scene {
     bool offset = false, scissor = false, discard = false;
     bool phong = false;  ///< BlinnPhongProgram (batched fragmentQuads) instead of the probe
     bool lambert = false;  ///< GouraudLambertProgram (a DirectColor: no fragment())
+    bool constant = false;  ///< ConstantColorProgram (a DirectColor of constants only)
     Interpolation interpolation = Interpolation::Smooth;
 };
 
@@ -110,9 +111,12 @@ Rendered render(const Scene& sc) {
     phong.shininess = 32.0f;
     GouraudLambertProgram lambert;
     lambert.light = phong.light;
-    const Program& used = sc.phong     ? static_cast<const Program&>(phong)
-                          : sc.lambert ? static_cast<const Program&>(lambert)
-                                       : prog;
+    ConstantColorProgram constant;
+    constant.color = vec4(0.9f, 0.3f, 0.6f, 1.0f);
+    const Program& used = sc.phong      ? static_cast<const Program&>(phong)
+                          : sc.lambert  ? static_cast<const Program&>(lambert)
+                          : sc.constant ? static_cast<const Program&>(constant)
+                                        : prog;
     const Result<DrawStats> s = r.draw(fb, st, used, harness::makeAttribs(pos, &col), dc);
     EXPECT_TRUE(s.ok());
     Rendered out;
@@ -208,11 +212,12 @@ TEST_F(SimdBuilds, EveryBuildGivesTheScalarPixels) {
 TEST_F(SimdBuilds, KernelCasesGiveTheGeneralPixels) {
     std::vector<Scene> cased;
     for (CompareFunc c : {CompareFunc::Less, CompareFunc::LessEqual})
-        for (int program = 0; program < 3; ++program) {
+        for (int program = 0; program < 4; ++program) {
             Scene s;
             s.func = c;
             s.phong = program == 1;
             s.lambert = program == 2;
+            s.constant = program == 3;
             cased.push_back(s);
         }
     Scene s;
