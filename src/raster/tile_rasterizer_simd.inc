@@ -185,6 +185,12 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
     // A program that is a DirectColor (shader.h) is evaluated here, without fragment().
     const bool direct = K::known ? K::direct : fast && ctx.direct;
     const DirectColor& dc = ctx.directColor;
+    // Loop-invariant values in locals: the colour and depth stores below may alias any memory
+    // (bytes), so a value read through ctx or rect would be read again after every quad.
+    const int rectX0 = rect.x0, rectX1 = rect.x1;
+    const U4 directPacked = U4::splat(ctx.directPacked);
+    const bool readsFragCoord = ctx.readsFragCoord;
+    const int directCount = K::directConstant ? 0 : dc.count;
 
     // Depth and colour writes of the lanes in `mask`. A quad inside `rect` (`block`: the tile
     // this thread owns, within the framebuffer) is read, merged by lane and written back as two
@@ -227,7 +233,7 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
     // gl_FragCoord, and one of constants no varying.
     const bool persp = !K::directConstant && ctx.smoothVaryings;
     const bool linear = !K::directConstant && ctx.linearVaryings;
-    const bool needQ = persp || (!direct && (ctx.readsFragCoord || !fast));
+    const bool needQ = persp || (!direct && (readsFragCoord || !fast));
     // Quads for fragment() on the fast path are shaded in batches of up to MaxQuadBatch
     // (Program::fragmentQuads): they are of one triangle, so they do not overlap, and writing
     // each after its batch is shaded gives the pixels of shading and writing one at a time.
@@ -274,7 +280,9 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
     const F4 laneX = F4::of(0.5f, 1.5f, 0.5f, 1.5f), laneY = F4::of(0.5f, 0.5f, 1.5f, 1.5f);
 
     int written = 0;
+    // Returns the lanes written (`written` is not captured, so that it can stay in a register).
     auto shadeBatch = [&]() SGL_SIMD_INLINE_LAMBDA {
+        int n = 0;
         ctx.program->fragmentQuads(quads, batched);
         for (int b = 0; b < batched; ++b) {
             const Pending& pq = pending[b];
@@ -283,10 +291,11 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
             uint8_t px[16];
             packUnorm8(quads[b].gl_FragColor, px);
             const U4 packed = U4::load(reinterpret_cast<const uint32_t*>(px));
-            written += writeQuad(pq.block, mask, pq.keys, pq.stored, pretest, packed, pq.qx, pq.qy,
-                                 pq.row0, pq.row1, pq.crow0, pq.crow1);
+            n += writeQuad(pq.block, mask, pq.keys, pq.stored, pretest, packed, pq.qx, pq.qy,
+                           pq.row0, pq.row1, pq.crow0, pq.crow1);
         }
         batched = 0;
+        return n;
     };
     for (int qy = qy0; qy <= r.y1; qy += 2) {
         D4 qe[3] = {rowE[0], rowE[1], rowE[2]};
@@ -339,7 +348,7 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
                 const D4 e2 = start[2] + dj * stepX[2];
                 // All four pixels in this thread's tile: the quad may be read and written as a
                 // block (no pixel is outside the framebuffer or in another thread's tile).
-                const bool block = rowInRect && qx >= rect.x0 && qx + 1 <= rect.x1;
+                const bool block = rowInRect && qx >= rectX0 && qx + 1 <= rectX1;
 
                 // Screen-space barycentrics and depth, then early depth rejection before the
                 // perspective weights, interpolation and shading (the same result: the test sees
@@ -382,11 +391,11 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
                 // The colour of a DirectColor program, computed here; then the same writes as
                 // after fragment() below.
                 if (direct) {
-                    U4 packed = U4::splat(ctx.directPacked);
-                    if (!K::directConstant && dc.count > 0) {
+                    U4 packed = directPacked;
+                    if (directCount > 0) {
                         F4 ch[4];
                         for (int c = 0; c < 4; ++c)
-                            ch[c] = c < dc.count ? plan.value(dc.first + c, p1, p2, s1, s2)
+                            ch[c] = c < directCount ? plan.value(dc.first + c, p1, p2, s1, s2)
                                                  : F4::splat(dc.constant[c]);
                         packed = packChannels(ch);
                     }
@@ -404,7 +413,7 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
                 plan.apply(p1, p2, s1, s2, quad);
                 // gl_FragCoord for programs that read it, and always for processQuad, which
                 // presets gl_FragDepth from its z.
-                if (ctx.readsFragCoord || !fast) {
+                if (readsFragCoord || !fast) {
                     const F4 fragX = F4::splat(float(qx)) + laneX;
                     const F4 fz = convert<float>(depth), fw = convert<float>(q);
                     for (int i = 0; i < 4; ++i)
@@ -427,11 +436,11 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
                 // gl_FragDepth is not preset: the fast path runs only for programs that do not
                 // write depth, and an output is never read.
                 pending[batched] = {keys, stored, mask, qx, qy, row0, row1, crow0, crow1, block};
-                if (++batched == MaxQuadBatch) shadeBatch();
+                if (++batched == MaxQuadBatch) written += shadeBatch();
             }
         }
     }
-    if (batched) shadeBatch();
+    if (batched) written += shadeBatch();
     return written;
 }
 
