@@ -15,8 +15,23 @@ namespace sgl {
 struct TriangleSetup;
 struct PixelRect;
 struct FragmentContext;
+
+/// The FragmentQuads the triangle kernel hands to fragment(), kept for one visit of one tile
+/// (the commands of a batch in that tile, in order): zeroed at their first use in the visit
+/// rather than in every triangle, which on a mesh of small triangles was most of the kernel's
+/// stores (~700 bytes a quad). What a triangle does not write keeps what earlier triangles of
+/// the visit left, which depends only on the tile's commands, not on the thread.
+struct KernelScratch {
+    bool ready = false;  ///< quads zeroed
+    union Quads {
+        Quads() {}
+        FragmentQuad q[MaxQuadBatch];
+    } quads;
+};
+
 /// A build of the triangle kernel (tile_rasterizer.h).
-using TriangleKernel = int (*)(const FragmentContext&, const TriangleSetup&, const PixelRect&);
+using TriangleKernel = int (*)(const FragmentContext&, const TriangleSetup&, const PixelRect&,
+                               KernelScratch&);
 
 /// What fragment processing of one draw needs, resolved once per draw.
 struct FragmentContext {

@@ -524,6 +524,7 @@ void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool read
         const bool lessEqual = b.state->depthFunc == CompareFunc::LessEqual;
         const DepthFormat fmt = b.frag.framebuffer->depthFormat();
         uint64_t hidden = 0;
+        KernelScratch scratch;  // this tile visit's fragment quads
         for (uint32_t ci = 0; ci < n; ++ci) {
             const Chunk& k = *chunks_[ci];
             const std::vector<uint32_t>& cmds = k.binner.tile(tx, ty);
@@ -551,7 +552,8 @@ void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool read
                             ++hidden;
                             break;
                         }
-                        written += uint64_t(rasterizeTriangle(b.frag, k.triangles[i], rect));
+                        written +=
+                            uint64_t(rasterizeTriangle(b.frag, k.triangles[i], rect, scratch));
                         break;
                     case CommandKind::Line:
                         written += uint64_t(rasterizeLine(b.frag, k.lines[i], rect));

@@ -20,11 +20,12 @@ TriangleKernel selectTriangleKernel(const FragmentContext& ctx);
 /// every choice from the context (it must give the pixels of the cases).
 void setTriangleKernelCases(bool enabled);
 
-/// Rasterizes `t` within `rect` (pixels, inclusive; quads start at even coordinates).
-/// Returns the number of fragments written.
+/// Rasterizes `t` within `rect` (pixels, inclusive; quads start at even coordinates), with
+/// `scratch` the tile visit's (fragment_ops.h). Returns the number of fragments written.
 inline int rasterizeTriangle(const FragmentContext& ctx, const TriangleSetup& t,
-                             const PixelRect& rect) {
-    return (ctx.triangleKernel ? ctx.triangleKernel : selectTriangleKernel(ctx))(ctx, t, rect);
+                             const PixelRect& rect, KernelScratch& scratch) {
+    return (ctx.triangleKernel ? ctx.triangleKernel : selectTriangleKernel(ctx))(ctx, t, rect,
+                                                                                 scratch);
 }
 int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRect& rect);
 int rasterizePoint(const FragmentContext& ctx, const PointSetup& p, const PixelRect& rect);

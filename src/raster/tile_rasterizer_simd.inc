@@ -169,7 +169,7 @@ struct KernelCase {
 
 template <class K>
 SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const TriangleSetup& t,
-                                          const PixelRect& rect) {
+                                          const PixelRect& rect, KernelScratch& scratch) {
     const PixelRect r = intersect(t.bounds, rect);
     if (r.empty()) return 0;
     Framebuffer& fb = *ctx.framebuffer;
@@ -237,16 +237,13 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
     // Quads for fragment() on the fast path are shaded in batches of up to MaxQuadBatch
     // (Program::fragmentQuads): they are of one triangle, so they do not overlap, and writing
     // each after its batch is shaded gives the pixels of shading and writing one at a time.
-    // `quads[0]` also serves the processQuad path, one quad at a time. Each is initialised at
-    // its first use in the call: a DirectColor draw never initialises one, and a triangle
-    // with one or two quads in this tile (most of a million-triangle mesh) only those
-    // (a FragmentQuad is ~700 bytes, all zeroed).
-    union QuadStore {
-        QuadStore() {}
-        FragmentQuad q[MaxQuadBatch];
-    } store;
-    FragmentQuad* const quads = store.q;
-    int quadsReady = 0;  // quads[0 .. quadsReady) are initialised
+    // `quads[0]` also serves the processQuad path, one quad at a time. They are the tile
+    // visit's (KernelScratch), zeroed at the visit's first quad that needs them (a DirectColor
+    // draw never does); at a slot's first use in this call its outputs are zeroed and its
+    // facing set, as for a fresh quad. Varyings past the layout's count and gl_FragCoord of a
+    // program that does not read it are never written here, so they stay zero.
+    FragmentQuad* const quads = scratch.quads.q;
+    int quadsReady = 0;  // quads[0 .. quadsReady) have been set up for this triangle
     struct Pending {
         U4 keys, stored;
         uint32_t mask;
@@ -405,8 +402,15 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
                 }
                 const int slot = fast ? batched : 0;
                 if (slot == quadsReady) {  // the slot's first use in this call
-                    quads[slot] = FragmentQuad{};  // trivial: starts the member's lifetime
-                    quads[slot].gl_FrontFacing = t.frontFacing;
+                    if (!scratch.ready) {
+                        for (int k = 0; k < MaxQuadBatch; ++k)
+                            quads[k] = FragmentQuad{};  // trivial: starts the lifetime
+                        scratch.ready = true;
+                    }
+                    FragmentQuad& fresh = quads[slot];
+                    for (int i = 0; i < 4; ++i) fresh.gl_FragColor[i] = vec4(0.0f);
+                    for (int i = 0; i < 4; ++i) fresh.gl_FragDepth[i] = 0.0f;
+                    fresh.gl_FrontFacing = t.frontFacing;
                     ++quadsReady;
                 }
                 FragmentQuad& quad = quads[slot];
@@ -447,8 +451,9 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
 template <class K>
 __attribute__((flatten, noinline)) int rasterizeTriangleBuild(const FragmentContext& ctx,
                                                               const TriangleSetup& t,
-                                                              const PixelRect& rect) {
-    return rasterizeTriangleCase<K>(ctx, t, rect);
+                                                              const PixelRect& rect,
+                                                              KernelScratch& scratch) {
+    return rasterizeTriangleCase<K>(ctx, t, rect, scratch);
 }
 
 }  // namespace

@@ -244,6 +244,54 @@ TEST_F(SimdBuilds, KernelCasesGiveTheGeneralPixels) {
     setTriangleKernelCases(true);
 }
 
+// A program that reads inputs the kernel does not fill (varyings past its layout's count,
+// gl_FragCoord when it says it does not read it) sees zeros, whatever ran before in the
+// tile (the kernel's quads live for a tile visit: fragment_ops.h KernelScratch).
+class PastTheLayoutProgram final : public Program {
+  public:
+    VaryingLayout layout() const override {
+        VaryingLayout l;
+        l.count = 1;
+        return l;
+    }
+    void vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const override {
+        out.gl_Position = in.attrib[0].fetch(index);
+        out.varyings[0] = 0.5f;
+    }
+    void fragment(FragmentQuad& q) const override {
+        for (int i = 0; i < 4; ++i)
+            q.gl_FragColor[i] = vec4(q.varying(0, i), q.varying(1, i) + q.varying(7, i),
+                                     q.gl_FragCoord[i].x + q.gl_FragCoord[i].w, 1.0f);
+    }
+    bool readsFragCoord() const override { return false; }
+};
+
+TEST_F(SimdBuilds, InputsPastTheLayoutReadAsZero) {
+    Framebuffer fb = std::move(Framebuffer::create(64, 64, DepthFormat::D24S8).value());
+    fb.clearDepth(1.0);
+    Renderer r;
+    PipelineState st = harness::fullViewport(fb);
+    st.depthTest = true;
+    // A probe draw first (four varyings, gl_FragCoord read), then the program above over it.
+    std::vector<vec4> pos = {{-1, -1, 0.5f, 1}, {1, -1, 0.5f, 1}, {-1, 1, 0.5f, 1},
+                             {1, -1, 0.5f, 1},  {1, 1, 0.5f, 1},  {-1, 1, 0.5f, 1}};
+    std::vector<vec4> col(pos.size(), vec4(0.9f, 0.8f, 0.7f, 0.6f));
+    DrawCall dc;
+    dc.count = uint32_t(pos.size());
+    ProbeProgram probe;
+    ASSERT_TRUE(r.draw(fb, st, probe, harness::makeAttribs(pos, &col), dc).ok());
+    for (vec4& p : pos) p.z = 0.0f;  // in front
+    PastTheLayoutProgram past;
+    ASSERT_TRUE(r.draw(fb, st, past, harness::makeAttribs(pos, &col), dc).ok());
+    for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) {
+            const uint8_t* p = fb.color(x, y);
+            ASSERT_EQ(p[0], 128) << x << ", " << y;  // 0.5
+            ASSERT_EQ(p[1], 0) << x << ", " << y;
+            ASSERT_EQ(p[2], 0) << x << ", " << y;
+        }
+}
+
 TEST_F(SimdBuilds, SelectionFollowsSupport) {
     EXPECT_TRUE(simdTargetSupported(SimdTarget::Scalar));
     EXPECT_TRUE(setSimdTarget(SimdTarget::Scalar));
