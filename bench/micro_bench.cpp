@@ -219,8 +219,9 @@ void BM_Raster(benchmark::State& st) {
         for (int ty = 0; ty < binner.tilesY(); ++ty)
             for (int tx = 0; tx < binner.tilesX(); ++tx) {
                 const PixelRect rect = binner.tileRect(tx, ty);
+                KernelScratch scratch;  // one per tile visit, as the pipeline's tile loop
                 for (uint32_t c : binner.tile(tx, ty))
-                    fragments += rasterizeTriangle(ctx, fe.tris[commandIndex(c)], rect);
+                    fragments += rasterizeTriangle(ctx, fe.tris[commandIndex(c)], rect, scratch);
             }
     }
     st.counters["fragments/s"] = benchmark::Counter(double(fragments), benchmark::Counter::kIsRate);
