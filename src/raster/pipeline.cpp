@@ -523,6 +523,7 @@ void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool read
         const uint32_t bound = readBounds ? tileDepthBound_[t] : NoDepthBound;
         const bool lessEqual = b.state->depthFunc == CompareFunc::LessEqual;
         const DepthFormat fmt = b.frag.framebuffer->depthFormat();
+        const bool varyings = b.frag.layout.count > 0;
         uint64_t hidden = 0;
         KernelScratch scratch;  // this tile visit's fragment quads
         for (uint32_t ci = 0; ci < n; ++ci) {
@@ -532,8 +533,9 @@ void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool read
                 const uint32_t c = cmds[ic];
                 const uint32_t i = commandIndex(c);
                 // The vertex records of the triangle after next: read at the start of its
-                // rasterization, scattered in memory.
-                if (ic + 2 < cmds.size() && commandKind(cmds[ic + 2]) == CommandKind::Triangle) {
+                // rasterization (only for their varyings), scattered in memory.
+                if (varyings && ic + 2 < cmds.size() &&
+                    commandKind(cmds[ic + 2]) == CommandKind::Triangle) {
                     const TriangleSetup& t2 = k.triangles[commandIndex(cmds[ic + 2])];
                     for (const float* v : t2.vertex)
                         __builtin_prefetch(v + ShadedVertices::VaryingOffset);
