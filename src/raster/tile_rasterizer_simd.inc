@@ -166,7 +166,6 @@ struct KernelCase {
     static constexpr bool directConstant = Direct == 1;
 };
 
-
 template <class K>
 SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const TriangleSetup& t,
                                           const PixelRect& rect, KernelScratch& scratch) {
