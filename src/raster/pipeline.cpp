@@ -326,8 +326,9 @@ void Renderer::emitTriangle(const float* const (&v)[3], const PostVertex* const 
             // w[0 .. 2] as they lie.
             WindowVertex fan[3];
             if (i > 1) fan[0] = w[0], fan[1] = w[i], fan[2] = w[i + 1];
-            const WindowVertex(&tw)[3] =
-                i == 1 ? *reinterpret_cast<const WindowVertex(*)[3]>(w) : fan;
+            const std::span<const WindowVertex, 3> tw = i == 1
+                                                            ? std::span<const WindowVertex, 3>(w, 3)
+                                                            : std::span<const WindowVertex, 3>(fan);
             const float* const tv[3] = {poly.v[0], poly.v[i], poly.v[i + 1]};
             TriangleSetup t;
             bool triCcw;

@@ -72,7 +72,7 @@ PixelRect centresIn(int64_t xLo, int64_t xHi, int64_t yLo, int64_t yHi) {
 // so edge coefficients, their differences, fit TriangleSetup's 32-bit a and b.
 static_assert(2.0 * (2.0 * GuardBandPixels * double(SubPixelScale)) < 2147483648.0);
 
-bool setupTriangle(const WindowVertex (&w)[3], const float* const (&vertex)[3],
+bool setupTriangle(std::span<const WindowVertex, 3> w, const float* const (&vertex)[3],
                    const float* provoking, const PixelRect& clip, TriangleSetup& t, bool& ccw,
                    SetupFor purpose) {
     const bool raster = purpose == SetupFor::Raster;

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 
 #include "raster/depth_format.h"
 #include "raster/state.h"
@@ -99,7 +100,7 @@ enum class SetupFor : uint8_t { Raster, Plane };
 /// Sets up triangle (v0, v1, v2) given in window coordinates; returns false when it has zero
 /// area, and for Raster also when it covers no pixel centre within `clip` (out.bounds). `ccw`
 /// tells the caller the original winding (for culling).
-bool setupTriangle(const WindowVertex (&w)[3], const float* const (&vertex)[3],
+bool setupTriangle(std::span<const WindowVertex, 3> w, const float* const (&vertex)[3],
                    const float* provoking, const PixelRect& clip, TriangleSetup& out, bool& ccw,
                    SetupFor purpose = SetupFor::Raster);
 
