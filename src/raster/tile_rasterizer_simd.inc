@@ -455,6 +455,17 @@ __attribute__((flatten, noinline)) int rasterizeTriangleBuild(const FragmentCont
     return rasterizeTriangleCase<K>(ctx, t, rect, scratch);
 }
 
+// The case of a depth-tested D24S8 draw with depth function F: Direct as KernelCase's.
+template <CompareFunc F>
+TriangleKernel commonCase(int direct) {
+    constexpr DepthFormat D24 = DepthFormat::D24S8;
+    switch (direct) {
+        case 1: return rasterizeTriangleBuild<KernelCase<true, F, D24, 1>>;
+        case 2: return rasterizeTriangleBuild<KernelCase<true, F, D24, 2>>;
+        default: return rasterizeTriangleBuild<KernelCase<true, F, D24, 0>>;
+    }
+}
+
 }  // namespace
 
 TriangleKernel triangleKernel(const FragmentContext& ctx, bool cases) {
@@ -462,23 +473,10 @@ TriangleKernel triangleKernel(const FragmentContext& ctx, bool cases) {
                         !ctx.blend && ctx.colorWriteAll &&
                         ctx.framebuffer->depthFormat() == DepthFormat::D24S8;
     if (common) {
-        constexpr DepthFormat D24 = DepthFormat::D24S8;
         const int direct = !ctx.direct ? 0 : ctx.directColor.count == 0 ? 1 : 2;
         switch (ctx.state->depthFunc) {
-            case CompareFunc::Less:
-                switch (direct) {
-                    case 1: return rasterizeTriangleBuild<KernelCase<true, CompareFunc::Less, D24, 1>>;
-                    case 2: return rasterizeTriangleBuild<KernelCase<true, CompareFunc::Less, D24, 2>>;
-                    default: return rasterizeTriangleBuild<KernelCase<true, CompareFunc::Less>>;
-                }
-            case CompareFunc::LessEqual:
-                switch (direct) {
-                    case 1:
-                        return rasterizeTriangleBuild<KernelCase<true, CompareFunc::LessEqual, D24, 1>>;
-                    case 2:
-                        return rasterizeTriangleBuild<KernelCase<true, CompareFunc::LessEqual, D24, 2>>;
-                    default: return rasterizeTriangleBuild<KernelCase<true, CompareFunc::LessEqual>>;
-                }
+            case CompareFunc::Less: return commonCase<CompareFunc::Less>(direct);
+            case CompareFunc::LessEqual: return commonCase<CompareFunc::LessEqual>(direct);
             default: break;
         }
     }

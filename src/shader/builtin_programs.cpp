@@ -104,7 +104,7 @@ void fetchLanes(const AttribArray& a, const uint32_t* indices, int count,
     if (a.data && a.type == AttribType::Float && a.size >= Components - 1 && a.size <= 4) {
         const size_t step = a.stride != 0 ? size_t(a.stride) : size_t(a.size) * sizeof(float);
         const auto* base = static_cast<const unsigned char*>(a.data);
-        constexpr float Missing[4] = {0.0f, 0.0f, 0.0f, 1.0f};
+        constexpr float Missing = Components == 4 ? 1.0f : 0.0f;  // fetch()'s (0, 0, 0, 1)
         const bool full = a.size >= Components;
         for (int k = 0; k < MaxVertexBatch; ++k) {
             const unsigned char* p = base + size_t(indices[k < count ? k : 0]) * step;
@@ -114,7 +114,7 @@ void fetchLanes(const AttribArray& a, const uint32_t* indices, int count,
                 std::memcpy(v + Components - 1, p + (Components - 1) * sizeof(float),
                             sizeof(float));
             else
-                v[Components - 1] = Missing[Components - 1];
+                v[Components - 1] = Missing;
             for (int c = 0; c < Components; ++c) out[c][k] = v[c];
         }
         return;
