@@ -30,6 +30,7 @@ FragmentContext FragmentContext::make(const PipelineState& s, const Program& p, 
     c.colorWriteAll = s.colorWrite[0] && s.colorWrite[1] && s.colorWrite[2] && s.colorWrite[3];
     c.colorWriteAny = s.colorWrite[0] || s.colorWrite[1] || s.colorWrite[2] || s.colorWrite[3];
     c.triangleKernel = selectTriangleKernel(c);
+    c.smallTriangleBlocks = smallTriangleBlocksEnabled();
     return c;
 }
 

@@ -55,6 +55,9 @@ struct FragmentContext {
     /// The kernel build for this draw's state and the SIMD target at make(); null: chosen per
     /// triangle.
     TriangleKernel triangleKernel = nullptr;
+    /// Whether the kernel may take its path for small triangles (false only in tests:
+    /// setSmallTriangleBlocks in tile_rasterizer.h).
+    bool smallTriangleBlocks = true;
 
     static FragmentContext make(const PipelineState& s, const Program& p, Framebuffer& fb);
 };

@@ -285,11 +285,13 @@ TriangleKernel triangleKernel(const FragmentContext&, bool cases);
 
 namespace {
 
-std::atomic<bool> kernelCases{true};
+std::atomic<bool> kernelCases{true}, smallBlocks{true};
 
 }  // namespace
 
 void setTriangleKernelCases(bool enabled) { kernelCases.store(enabled); }
+void setSmallTriangleBlocks(bool enabled) { smallBlocks.store(enabled); }
+bool smallTriangleBlocksEnabled() { return smallBlocks.load(std::memory_order_relaxed); }
 
 TriangleKernel selectTriangleKernel(const FragmentContext& ctx) {
     const bool cases = kernelCases.load(std::memory_order_relaxed);

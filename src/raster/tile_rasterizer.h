@@ -19,6 +19,11 @@ TriangleKernel selectTriangleKernel(const FragmentContext& ctx);
 /// For tests: with false, selectTriangleKernel picks each build's general case, which reads
 /// every choice from the context (it must give the pixels of the cases).
 void setTriangleKernelCases(bool enabled);
+/// For tests: with false, FragmentContext::make turns off the kernel's path for small
+/// triangles (their coverage in 32-bit lanes per 8x8-pixel block), which must give the pixels
+/// of its general path.
+void setSmallTriangleBlocks(bool enabled);
+bool smallTriangleBlocksEnabled();
 
 /// Rasterizes `t` within `rect` (pixels, inclusive; quads start at even coordinates), with
 /// `scratch` the tile visit's (fragment_ops.h). Returns the number of fragments written.

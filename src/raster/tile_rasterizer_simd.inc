@@ -99,6 +99,43 @@ SGL_SIMD_INLINE void storeRows(U4 x, void* r0, void* r1) {
     std::memcpy(r1, v + 2, 8);
 }
 
+// The small-triangle block of rasterizeTriangleCase: 8x8 pixels, 4x4 quads, one bit per pixel
+// at 4q + i for lane i of quad q = 4 * (quad row) + (quad column).
+constexpr int blockBit(int dx, int dy) {
+    return 4 * (4 * (dy >> 1) + (dx >> 1)) + 2 * (dy & 1) + (dx & 1);
+}
+struct BlockMasks {
+    uint64_t columns[8][8];  ///< [lo][hi]: the pixels with lo <= dx <= hi
+    uint64_t rows[8][8];     ///< [lo][hi]: the pixels with lo <= dy <= hi
+};
+constexpr BlockMasks makeBlockMasks() {
+    BlockMasks m{};
+    for (int lo = 0; lo < 8; ++lo)
+        for (int hi = lo; hi < 8; ++hi)
+            for (int i = lo; i <= hi; ++i)
+                for (int j = 0; j < 8; ++j) {
+                    m.columns[lo][hi] |= uint64_t(1) << blockBit(i, j);
+                    m.rows[lo][hi] |= uint64_t(1) << blockBit(j, i);
+                }
+    return m;
+}
+constexpr BlockMasks blockMasks = makeBlockMasks();
+
+// True when the 32-bit block path may evaluate the triangle's edges: -2^13 <= a, b < 2^13 and
+// -2^29 <= the edge values at the block's first pixel centre < 2^29. (x + 2^n, unsigned, is
+// below 2^(n + 1) exactly for those x, and an OR of such values keeps every bit above n clear.)
+SGL_SIMD_INLINE bool smallEnough(const TriangleSetup& t, const int64_t (&origin)[3]) {
+    constexpr uint32_t A = 1u << 13;
+    constexpr uint64_t E = uint64_t(1) << 29;
+    uint32_t ab = 0;
+    uint64_t o = 0;
+    for (int k = 0; k < 3; ++k) {
+        ab |= (uint32_t(t.a[k]) + A) | (uint32_t(t.b[k]) + A);
+        o |= uint64_t(origin[k]) + E;
+    }
+    return (ab >> 14) == 0 && (o >> 30) == 0;
+}
+
 // How each varying of a triangle is interpolated: v0 + w1 (v1 - v0) + w2 (v2 - v0) with
 // perspective (Smooth) or screen-space (NoPerspective) weights, or the provoking vertex's value.
 // The vertex values are read (prepare) at the first quad that passes the depth test: a
@@ -253,21 +290,6 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
     } pending[MaxQuadBatch];
     int batched = 0;
 
-    const int qx0 = r.x0 & ~1, qy0 = r.y0 & ~1;
-    // Edge k at the four lanes of the quad at (qx, qy): rowE[k] holds them at (qx0, qy), and
-    // stepping by a quad adds 2 a S (x) or 2 b S (y) to every lane. The lane values are
-    // integers, and so are all their sums and multiples here, so every order of adding them
-    // gives the same doubles (see the top of the file).
-    D4 thr[3], stepX[3], stepY[3], rowE[3];
-    for (int k = 0; k < 3; ++k) {
-        const double dx = double(t.a[k] * S), dy = double(t.b[k] * S);
-        thr[k] = D4::splat(double(-t.bias[k]));  // E + bias >= 0  <=>  E >= -bias
-        stepX[k] = D4::splat(2.0 * dx);
-        stepY[k] = D4::splat(2.0 * dy);
-        rowE[k] = D4::splat(double(t.a[k] * (qx0 * S + Half) + t.b[k] * (qy0 * S + Half) +
-                                   t.c[k])) +
-                  D4::of(0.0, dx, dy, dx + dy);
-    }
     const D4 invArea2 = D4::splat(t.invArea2);
     const D4 z0 = D4::splat(t.z[0]), dz1 = D4::splat(t.z[1] - t.z[0]),
              dz2 = D4::splat(t.z[2] - t.z[0]), depthOffset = D4::splat(t.depthOffset);
@@ -275,8 +297,7 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
              w2 = D4::splat(double(t.invW[2]));
     const F4 laneX = F4::of(0.5f, 1.5f, 0.5f, 1.5f), laneY = F4::of(0.5f, 0.5f, 1.5f, 1.5f);
 
-    int written = 0;
-    // Returns the lanes written (`written` is not captured, so that it can stay in a register).
+    // Returns the lanes written.
     auto shadeBatch = [&]() SGL_SIMD_INLINE_LAMBDA {
         int n = 0;
         ctx.program->fragmentQuads(quads, batched);
@@ -293,6 +314,220 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
         batched = 0;
         return n;
     };
+
+    // What the quads of one quad row (pixel rows qy, qy + 1) share.
+    struct QuadRow {
+        size_t row0, row1;       // offsets of the two pixel rows in the depth buffer
+        uint8_t *crow0, *crow1;  // their colour rows, for quads written as blocks
+        bool inRect;             // both rows inside `rect`
+    };
+    auto quadRow = [&](int qy) SGL_SIMD_INLINE_LAMBDA {
+        QuadRow q;
+        q.inRect = qy >= rect.y0 && qy + 1 <= rect.y1;
+        q.row0 = size_t(qy) * fbw;
+        q.row1 = q.row0 + fbw;
+        q.crow0 = q.inRect ? fb.colorRow(qy) : nullptr;
+        q.crow1 = q.inRect ? fb.colorRow(qy + 1) : nullptr;
+        return q;
+    };
+
+    // One covered quad at (qx, qy): `mask` its lanes inside the triangle and the rectangle,
+    // e0..e2 its edge values (exact integers). Returns the lanes written.
+    auto shadeQuad = [&](const QuadRow& row, int qx, int qy, uint32_t mask, D4 e0, D4 e1, D4 e2,
+                         bool inBlock) SGL_SIMD_INLINE_LAMBDA {
+        // All four pixels in this thread's tile: the quad may be read and written as a
+        // block (no pixel is outside the framebuffer or in another thread's tile). `inBlock`:
+        // known to be.
+        const bool block = inBlock || (row.inRect && qx >= rectX0 && qx + 1 <= rectX1);
+
+        // Screen-space barycentrics and depth, then early depth rejection before the
+        // perspective weights, interpolation and shading (the same result: the test sees
+        // the same buffer either way). Depth is taken relative to vertex 0, so a plane of
+        // constant depth gives that depth exactly (the three weights need not sum to 1).
+        const D4 l1 = e1 * invArea2, l2 = e2 * invArea2;
+        const D4 depth = clamp01(z0 + l1 * dz1 + l2 * dz2 + depthOffset);
+        U4 keys = U4::splat(0), stored = U4::splat(0);
+        if (pretest) {
+            keys = depthKeys(fmt, depth);
+            if (block) [[likely]] {
+                stored = loadRows(depthBuf + row.row0 + size_t(qx),
+                                  depthBuf + row.row1 + size_t(qx));
+            } else {
+                uint32_t s[4] = {0, 0, 0, 0};
+                for (int i = 0; i < 4; ++i)
+                    if (mask & (1u << i))
+                        s[i] = depthBuf[(i >> 1 ? row.row1 : row.row0) + size_t(qx + (i & 1))];
+                stored = U4::load(s);
+            }
+            mask &= depthPass(depthFunc, keys, stored);
+            if (!mask) return 0;
+        }
+
+        // Perspective-correct weights w_k = l_k / w_clip,k / sum_j l_j / w_clip,j (only
+        // those of vertices 1 and 2 are used), gl_FragCoord.w = that sum.
+        // (Not needed without smooth varyings or gl_FragCoord: a constant colour.)
+        D4 q = D4::splat(0.0);
+        if (needQ) q = e0 * invArea2 * w0 + l1 * w1 + l2 * w2;
+        plan.prepareOnce(ctx.layout, t);
+        F4 p1 = F4::splat(0.0f), p2 = p1, s1 = p1, s2 = p1;
+        if (persp) {
+            p1 = convert<float>(l1 * w1 / q);
+            p2 = convert<float>(l2 * w2 / q);
+        }
+        if (linear) {
+            s1 = convert<float>(l1);
+            s2 = convert<float>(l2);
+        }
+        // The colour of a DirectColor program, computed here; then the same writes as
+        // after fragment() below.
+        if (direct) {
+            U4 packed = directPacked;
+            if (directCount > 0) {
+                F4 ch[4];
+                for (int c = 0; c < 4; ++c)
+                    ch[c] = c < directCount ? plan.value(dc.first + c, p1, p2, s1, s2)
+                                            : F4::splat(dc.constant[c]);
+                packed = packChannels(ch);
+            }
+            return writeQuad(block, mask, keys, stored, pretest, packed, qx, qy, row.row0,
+                             row.row1, row.crow0, row.crow1);
+        }
+        const int slot = fast ? batched : 0;
+        if (slot == quadsReady) {  // the slot's first use in this call
+            if (!scratch.ready) {
+                for (int k = 0; k < MaxQuadBatch; ++k)
+                    quads[k] = FragmentQuad{};  // trivial: starts the lifetime
+                scratch.ready = true;
+            }
+            FragmentQuad& fresh = quads[slot];
+            for (int i = 0; i < 4; ++i) fresh.gl_FragColor[i] = vec4(0.0f);
+            for (int i = 0; i < 4; ++i) fresh.gl_FragDepth[i] = 0.0f;
+            fresh.gl_FrontFacing = t.frontFacing;
+            ++quadsReady;
+        }
+        FragmentQuad& quad = quads[slot];
+        plan.apply(p1, p2, s1, s2, quad);
+        // gl_FragCoord for programs that read it, and always for processQuad, which
+        // presets gl_FragDepth from its z.
+        if (readsFragCoord || !fast) {
+            const F4 fragX = F4::splat(float(qx)) + laneX, fragY = F4::splat(float(qy)) + laneY;
+            const F4 fz = convert<float>(depth), fw = convert<float>(q);
+            for (int i = 0; i < 4; ++i)
+                quad.gl_FragCoord[i] = vec4(fragX[i], fragY[i], fz[i], fw[i]);
+        }
+        quad.x = qx;
+        quad.y = qy;
+        quad.mask = mask;
+
+        if (!fast) {
+            double d[4];
+            uint32_t k[4];
+            for (int i = 0; i < 4; ++i) {
+                d[i] = depth[i];
+                k[i] = keys[i];
+            }
+            return processQuad(ctx, quad, d, pretest ? k : nullptr);
+        }
+        // gl_FragDepth is not preset: the fast path runs only for programs that do not
+        // write depth, and an output is never read.
+        pending[batched] = {keys,     stored,    mask,      qx,       qy,
+                            row.row0, row.row1, row.crow0, row.crow1, block};
+        if (++batched == MaxQuadBatch) return shadeBatch();
+        return 0;
+    };
+
+    const int qx0 = r.x0 & ~1, qy0 = r.y0 & ~1;
+    int written = 0;
+    // Edge k at the pixel centre of (qx0, qy0), exactly (snapped coordinates below 2^25 and
+    // |c| < 2^49: see TriangleSetup).
+    int64_t origin[3];
+    for (int k = 0; k < 3; ++k)
+        origin[k] = t.a[k] * (qx0 * S + Half) + t.b[k] * (qy0 * S + Half) + t.c[k];
+
+    // A small triangle: its pixels in this rectangle lie in the 8x8-pixel block at (qx0, qy0)
+    // (84% of the kernel calls of the 75K-triangle bunny at 1920x1080). The coverage of the
+    // whole block is computed at once in 32-bit lanes, then its covered quads are shaded in
+    // row order. The edge values there are E = origin + a S dx + b S dy with 0 <= dx <= 7 and
+    // 0 <= dy <= 8 pixels (the row after the last is stepped to but not used): with
+    // |a|, |b| <= 2^13 and |origin| <= 2^29 (smallEnough) every one is below 2^30 in
+    // magnitude, so the 32-bit sums are exact and the same integers as the doubles of the
+    // general path, which any lane width computes alike.
+    // The block's quads must all lie in `rect` (r is inside it): rect's edges are quad edges,
+    // as a tile's are (64-pixel tiles of a framebuffer of even size, no odd scissor).
+    const bool quadAligned = !(rect.x0 & 1) && !(rect.y0 & 1) && (rect.x1 & 1) && (rect.y1 & 1);
+    if (r.x1 - qx0 < 8 && r.y1 - qy0 < 8 && quadAligned && smallEnough(t, origin) &&
+        ctx.smallTriangleBlocks) {
+        // Lane i of a vector holds pixel (dx, dy) of two quads side by side: lanes 0..3 the
+        // quad at x offset 0, lanes 4..7 the one at 2 (in each, 0 and 1 on the lower row).
+        const I8 laneDx = I8::of(0, 1, 0, 1, 2, 3, 2, 3), laneDy = I8::of(0, 0, 1, 1, 0, 0, 1, 1);
+        // Quad-major edge values: quad q = 4 * (its row) + (its column) at [4q, 4q + 4).
+        // (Named vectors rather than arrays indexed in loops, which GCC keeps in memory.)
+        alignas(32) int32_t edge[3][64];
+        auto lanes = [&](int k) SGL_SIMD_INLINE_LAMBDA {
+            return I8::splat(int32_t(origin[k])) + I8::splat(int32_t(t.a[k] * S)) * laneDx +
+                   I8::splat(int32_t(t.b[k] * S)) * laneDy;
+        };
+        // E + bias >= 0  <=>  E > -1 - bias; a quad pair to the right adds 4 a S, a quad row up
+        // 2 b S.
+        const I8 thr0 = I8::splat(-1 - t.bias[0]), thr1 = I8::splat(-1 - t.bias[1]),
+                 thr2 = I8::splat(-1 - t.bias[2]);
+        const I8 right0 = I8::splat(int32_t(4 * t.a[0] * S)),
+                 right1 = I8::splat(int32_t(4 * t.a[1] * S)),
+                 right2 = I8::splat(int32_t(4 * t.a[2] * S));
+        const I8 up0 = I8::splat(int32_t(2 * t.b[0] * S)), up1 = I8::splat(int32_t(2 * t.b[1] * S)),
+                 up2 = I8::splat(int32_t(2 * t.b[2] * S));
+        I8 row0 = lanes(0), row1 = lanes(1), row2 = lanes(2);
+        const int rows = ((r.y1 - qy0) >> 1) + 1;
+        const bool twoPairs = r.x1 - qx0 >= 4;
+        uint64_t covered = 0;  // bit 4q + i: lane i of quad q
+        auto pair = [&](int q, I8 e0, I8 e1, I8 e2) SGL_SIMD_INLINE_LAMBDA {
+            e0.store(&edge[0][4 * q]);
+            e1.store(&edge[1][4 * q]);
+            e2.store(&edge[2][4 * q]);
+            covered |= uint64_t(movemask((e0 > thr0) & (e1 > thr1) & (e2 > thr2))) << (4 * q);
+        };
+        for (int qr = 0; qr < rows; ++qr) {
+            pair(4 * qr, row0, row1, row2);
+            if (twoPairs) pair(4 * qr + 2, row0 + right0, row1 + right1, row2 + right2);
+            row0 = row0 + up0;
+            row1 = row1 + up1;
+            row2 = row2 + up2;
+        }
+        // Lanes outside the rectangle (tile, viewport, scissor) are not covered.
+        covered &= blockMasks.columns[r.x0 - qx0][r.x1 - qx0] & blockMasks.rows[r.y0 - qy0][r.y1 - qy0];
+        // The block's first pixel row in the depth and colour buffers, and the steps to the next.
+        const size_t depth0 = size_t(qy0) * fbw;
+        uint8_t* const color0 = fb.colorRow(qy0);
+        const ptrdiff_t colorStep = fb.colorRow(qy0 + 1) - color0;
+        while (covered) {
+            const int bit = __builtin_ctzll(covered) & ~3, q = bit >> 2;
+            const uint32_t mask = uint32_t(covered >> bit) & 0xfu;
+            covered &= ~(uint64_t(0xf) << bit);
+            const int qr = q >> 2;
+            const size_t d = depth0 + size_t(2 * qr) * fbw;
+            uint8_t* const c = color0 + 2 * qr * colorStep;
+            const QuadRow row{d, d + fbw, c, c + colorStep, true};
+            written += shadeQuad(row, qx0 + 2 * (q & 3), qy0 + 2 * qr, mask,
+                                 toDouble(I4::load(&edge[0][bit])),
+                                 toDouble(I4::load(&edge[1][bit])),
+                                 toDouble(I4::load(&edge[2][bit])), true);
+        }
+        if (batched) written += shadeBatch();
+        return written;
+    }
+
+    // Edge k at the four lanes of the quad at (qx, qy): rowE[k] holds them at (qx0, qy), and
+    // stepping by a quad adds 2 a S (x) or 2 b S (y) to every lane. The lane values are
+    // integers, and so are all their sums and multiples here, so every order of adding them
+    // gives the same doubles (see the top of the file).
+    D4 thr[3], stepX[3], stepY[3], rowE[3];
+    for (int k = 0; k < 3; ++k) {
+        const double dx = double(t.a[k] * S), dy = double(t.b[k] * S);
+        thr[k] = D4::splat(double(-t.bias[k]));  // E + bias >= 0  <=>  E >= -bias
+        stepX[k] = D4::splat(2.0 * dx);
+        stepY[k] = D4::splat(2.0 * dy);
+        rowE[k] = D4::splat(double(origin[k])) + D4::of(0.0, dx, dy, dx + dy);
+    }
     for (int qy = qy0; qy <= r.y1; qy += 2) {
         D4 qe[3] = {rowE[0], rowE[1], rowE[2]};
         for (int k = 0; k < 3; ++k) rowE[k] = rowE[k] + stepY[k];
@@ -300,12 +535,7 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
         uint32_t rowMask = 0xf;
         if (qy < r.y0) rowMask &= 0b1100;
         if (qy + 1 > r.y1) rowMask &= 0b0011;
-        const bool rowInRect = qy >= rect.y0 && qy + 1 <= rect.y1;
-        const size_t row0 = size_t(qy) * fbw, row1 = row0 + fbw;
-        // Colour rows of the quads written as blocks (only in a row inside the rectangle).
-        uint8_t* const crow0 = rowInRect ? fb.colorRow(qy) : nullptr;
-        uint8_t* const crow1 = rowInRect ? fb.colorRow(qy + 1) : nullptr;
-        const F4 fragY = F4::splat(float(qy)) + laneY;
+        const QuadRow row = quadRow(qy);
         // The row in runs of up to 32 quads: first the coverage of every quad of the run,
         // without a branch per quad (on small triangles such branches are mispredicted about
         // half the time), then the covered quads in order, found by bit scan. A quad's edge
@@ -336,110 +566,9 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
             while (covered) {
                 const int j = __builtin_ctz(covered);
                 covered &= covered - 1;
-                const int qx = sx + 2 * j;
-                uint32_t mask = masks[j];
                 const D4 dj = D4::splat(double(j));
-                const D4 e0 = start[0] + dj * stepX[0];
-                const D4 e1 = start[1] + dj * stepX[1];
-                const D4 e2 = start[2] + dj * stepX[2];
-                // All four pixels in this thread's tile: the quad may be read and written as a
-                // block (no pixel is outside the framebuffer or in another thread's tile).
-                const bool block = rowInRect && qx >= rectX0 && qx + 1 <= rectX1;
-
-                // Screen-space barycentrics and depth, then early depth rejection before the
-                // perspective weights, interpolation and shading (the same result: the test sees
-                // the same buffer either way). Depth is taken relative to vertex 0, so a plane of
-                // constant depth gives that depth exactly (the three weights need not sum to 1).
-                const D4 l1 = e1 * invArea2, l2 = e2 * invArea2;
-                const D4 depth = clamp01(z0 + l1 * dz1 + l2 * dz2 + depthOffset);
-                U4 keys = U4::splat(0), stored = U4::splat(0);
-                if (pretest) {
-                    keys = depthKeys(fmt, depth);
-                    if (block) [[likely]] {
-                        stored =
-                            loadRows(depthBuf + row0 + size_t(qx), depthBuf + row1 + size_t(qx));
-                    } else {
-                        uint32_t s[4] = {0, 0, 0, 0};
-                        for (int i = 0; i < 4; ++i)
-                            if (mask & (1u << i))
-                                s[i] = depthBuf[(i >> 1 ? row1 : row0) + size_t(qx + (i & 1))];
-                        stored = U4::load(s);
-                    }
-                    mask &= depthPass(depthFunc, keys, stored);
-                    if (!mask) continue;
-                }
-
-                // Perspective-correct weights w_k = l_k / w_clip,k / sum_j l_j / w_clip,j (only
-                // those of vertices 1 and 2 are used), gl_FragCoord.w = that sum.
-                // (Not needed without smooth varyings or gl_FragCoord: a constant colour.)
-                D4 q = D4::splat(0.0);
-                if (needQ) q = e0 * invArea2 * w0 + l1 * w1 + l2 * w2;
-                plan.prepareOnce(ctx.layout, t);
-                F4 p1 = F4::splat(0.0f), p2 = p1, s1 = p1, s2 = p1;
-                if (persp) {
-                    p1 = convert<float>(l1 * w1 / q);
-                    p2 = convert<float>(l2 * w2 / q);
-                }
-                if (linear) {
-                    s1 = convert<float>(l1);
-                    s2 = convert<float>(l2);
-                }
-                // The colour of a DirectColor program, computed here; then the same writes as
-                // after fragment() below.
-                if (direct) {
-                    U4 packed = directPacked;
-                    if (directCount > 0) {
-                        F4 ch[4];
-                        for (int c = 0; c < 4; ++c)
-                            ch[c] = c < directCount ? plan.value(dc.first + c, p1, p2, s1, s2)
-                                                 : F4::splat(dc.constant[c]);
-                        packed = packChannels(ch);
-                    }
-                    written += writeQuad(block, mask, keys, stored, pretest, packed, qx, qy,
-                                         row0, row1, crow0, crow1);
-                    continue;
-                }
-                const int slot = fast ? batched : 0;
-                if (slot == quadsReady) {  // the slot's first use in this call
-                    if (!scratch.ready) {
-                        for (int k = 0; k < MaxQuadBatch; ++k)
-                            quads[k] = FragmentQuad{};  // trivial: starts the lifetime
-                        scratch.ready = true;
-                    }
-                    FragmentQuad& fresh = quads[slot];
-                    for (int i = 0; i < 4; ++i) fresh.gl_FragColor[i] = vec4(0.0f);
-                    for (int i = 0; i < 4; ++i) fresh.gl_FragDepth[i] = 0.0f;
-                    fresh.gl_FrontFacing = t.frontFacing;
-                    ++quadsReady;
-                }
-                FragmentQuad& quad = quads[slot];
-                plan.apply(p1, p2, s1, s2, quad);
-                // gl_FragCoord for programs that read it, and always for processQuad, which
-                // presets gl_FragDepth from its z.
-                if (readsFragCoord || !fast) {
-                    const F4 fragX = F4::splat(float(qx)) + laneX;
-                    const F4 fz = convert<float>(depth), fw = convert<float>(q);
-                    for (int i = 0; i < 4; ++i)
-                        quad.gl_FragCoord[i] = vec4(fragX[i], fragY[i], fz[i], fw[i]);
-                }
-                quad.x = qx;
-                quad.y = qy;
-                quad.mask = mask;
-
-                if (!fast) {
-                    double d[4];
-                    uint32_t k[4];
-                    for (int i = 0; i < 4; ++i) {
-                        d[i] = depth[i];
-                        k[i] = keys[i];
-                    }
-                    written += processQuad(ctx, quad, d, pretest ? k : nullptr);
-                    continue;
-                }
-                // gl_FragDepth is not preset: the fast path runs only for programs that do not
-                // write depth, and an output is never read.
-                pending[batched] = {keys, stored, mask, qx, qy, row0, row1, crow0, crow1, block};
-                if (++batched == MaxQuadBatch) written += shadeBatch();
+                written += shadeQuad(row, sx + 2 * j, qy, masks[j], start[0] + dj * stepX[0],
+                                     start[1] + dj * stepX[1], start[2] + dj * stepX[2], false);
             }
         }
     }

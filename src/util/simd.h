@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// A thin 4-lane type for the hot loops: one lane per fragment of a 2x2 quad. Each operation is
+// A thin 4-lane type for the hot loops: one lane per fragment of a 2x2 quad (and I8, eight
+// integer lanes, for work on two quads at once that is exact in any width). Each operation is
 // the IEEE operation of its scalar counterpart applied lane by lane, so every build of the
 // same source (plain C++ loops, SSE2, AVX2) gives bit-identical results (issue #5); there is
 // no fused multiply-add and no approximate reciprocal here.
@@ -183,6 +184,16 @@ SGL_SIMD_INLINE Lanes<U> convert(Lanes<T> a) {
 #endif
 }
 
+/// convert<double> of four 32-bit integer lanes (exact): one VCVTDQ2PD where the build has AVX,
+/// which GCC does not emit for the generic conversion.
+SGL_SIMD_INLINE D4 toDouble(I4 a) {
+#if !SGL_SIMD_SCALAR && defined(__AVX__)
+    return {(D4::Raw)_mm256_cvtepi32_pd((__m128i)a.v)};
+#else
+    return convert<double>(a);
+#endif
+}
+
 /// The low 32 bits of each 64-bit lane: convert<uint32_t>(a) (truncation), as one shuffle of
 /// the 32-bit halves where the lanes are a vector (little-endian: lane i's low half is half 2i).
 SGL_SIMD_INLINE U4 lowHalves(UL4 a) {
@@ -314,6 +325,65 @@ SGL_SIMD_INLINE void transpose4(const F4 (&in)[4], F4 (&out)[4]) {
     out[1].v = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
     out[2].v = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
     out[3].v = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
+#endif
+}
+
+/// Eight 32-bit integer lanes, for integer work that any lane width does exactly (the
+/// small-triangle coverage test of raster/tile_rasterizer_simd.inc): 256-bit vectors where the
+/// build has them, two 128-bit halves in the SSE2 build, plain loops in the scalar one. The
+/// callers keep every lane's value in range (no overflow).
+struct I8 {
+#if SGL_SIMD_SCALAR
+    int32_t v[8];
+#else
+    typedef int32_t Raw __attribute__((vector_size(32)));
+    Raw v;
+#endif
+    static SGL_SIMD_INLINE I8 of(int32_t a, int32_t b, int32_t c, int32_t d, int32_t e, int32_t f,
+                                 int32_t g, int32_t h) {
+        I8 r;
+#if SGL_SIMD_SCALAR
+        const int32_t x[8] = {a, b, c, d, e, f, g, h};
+        std::memcpy(r.v, x, sizeof x);
+#else
+        r.v = Raw{a, b, c, d, e, f, g, h};
+#endif
+        return r;
+    }
+    static SGL_SIMD_INLINE I8 splat(int32_t x) { return of(x, x, x, x, x, x, x, x); }
+    SGL_SIMD_INLINE void store(int32_t* p) const { std::memcpy(p, &v, sizeof v); }
+};
+#if SGL_SIMD_SCALAR
+#define SGL_SIMD_I8OP(op, expr)                      \
+    SGL_SIMD_INLINE I8 operator op(I8 a, I8 b) {     \
+        I8 r;                                        \
+        for (int i = 0; i < 8; ++i) r.v[i] = (expr); \
+        return r;                                    \
+    }
+SGL_SIMD_I8OP(+, a.v[i] + b.v[i])
+SGL_SIMD_I8OP(*, a.v[i] * b.v[i])
+SGL_SIMD_I8OP(&, a.v[i] & b.v[i])
+SGL_SIMD_I8OP(>, a.v[i] > b.v[i] ? -1 : 0)
+#undef SGL_SIMD_I8OP
+#else
+SGL_SIMD_INLINE I8 operator+(I8 a, I8 b) { return {a.v + b.v}; }
+SGL_SIMD_INLINE I8 operator*(I8 a, I8 b) { return {a.v * b.v}; }
+SGL_SIMD_INLINE I8 operator&(I8 a, I8 b) { return {a.v & b.v}; }
+SGL_SIMD_INLINE I8 operator>(I8 a, I8 b) { return {a.v > b.v}; }
+#endif
+
+/// Bit i set when lane i of m is negative (a comparison's true).
+SGL_SIMD_INLINE uint32_t movemask(I8 m) {
+#if !SGL_SIMD_SCALAR && defined(__AVX__)
+    return uint32_t(_mm256_movemask_ps((__m256)m.v));
+#elif !SGL_SIMD_SCALAR && defined(__SSE2__)
+    __m128 h[2];
+    std::memcpy(h, &m.v, sizeof h);
+    return uint32_t(_mm_movemask_ps(h[0]) | (_mm_movemask_ps(h[1]) << 4));
+#else
+    uint32_t r = 0;
+    for (int i = 0; i < 8; ++i) r |= (m.v[i] < 0 ? 1u : 0u) << i;
+    return r;
 #endif
 }
 

@@ -8,6 +8,7 @@
 // gl_FragCoord, discard, a scissor rectangle with odd edges, and perspective (w != 1).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "raster/pipeline.h"
@@ -57,6 +58,9 @@ struct Scene {
     bool phong = false;  ///< BlinnPhongProgram (batched fragmentQuads) instead of the probe
     bool lambert = false;  ///< GouraudLambertProgram (a DirectColor: no fragment())
     bool constant = false;  ///< ConstantColorProgram (a DirectColor of constants only)
+    /// Small triangles instead: 1-40 pixels across, many crossing tile edges (the kernel's
+    /// 8x8-block path, and the general one past its limits).
+    bool small = false;
     Interpolation interpolation = Interpolation::Smooth;
 };
 
@@ -93,13 +97,37 @@ Rendered render(const Scene& sc) {
     std::mt19937 rng(2026);
     std::uniform_real_distribution<float> u(-1.3f, 1.3f), c(0.0f, 1.0f), w(0.4f, 3.0f);
     std::vector<vec4> pos, col;
-    for (int i = 0; i < 3 * 400; ++i) {
+    if (sc.small) {
+        // Centres anywhere, the three vertices within `size` pixels of them, so that bounding
+        // boxes from one pixel to a few quads and past the 8x8 block all occur, on and off
+        // tile edges (tiles are 64 pixels). Every other triangle has its vertices on the
+        // half-pixel grid (snapping takes the float NDC back to it exactly), so that edges
+        // through pixel centres, where the fill rule decides, are common.
+        std::uniform_real_distribution<float> unit(-1.0f, 1.0f), centreX(0.0f, float(W)),
+            centreY(0.0f, float(H));
+        std::uniform_int_distribution<int> size(1, 40);
+        for (int i = 0; i < 3000; ++i) {
+            const float cx = centreX(rng), cy = centreY(rng), cz = unit(rng) * 0.9f;
+            const float sx = float(size(rng)), sy = float(size(rng));
+            for (int k = 0; k < 3; ++k) {
+                float x = cx + unit(rng) * sx, y = cy + unit(rng) * sy;
+                if (i % 2) {
+                    x = std::round(x * 2.0f) * 0.5f;
+                    y = std::round(y * 2.0f) * 0.5f;
+                }
+                pos.push_back(vec4(x * 2.0f / float(W) - 1.0f, y * 2.0f / float(H) - 1.0f,
+                                   cz + unit(rng) * 0.1f, 1.0f));
+                col.push_back(vec4(c(rng), c(rng), c(rng), c(rng)));
+            }
+        }
+    }
+    for (int i = 0; i < (sc.small ? 0 : 3 * 400); ++i) {
         const float ww = w(rng);  // perspective: clip w differs per vertex
         pos.push_back(vec4(u(rng) * ww, u(rng) * ww, u(rng) * 0.9f * ww, ww));
         col.push_back(vec4(c(rng), c(rng), c(rng), c(rng)));
     }
     // Large triangles too, covering whole tiles and quads.
-    for (int i = 0; i < 3 * 6; ++i) {
+    for (int i = 0; i < (sc.small ? 0 : 3 * 6); ++i) {
         pos.push_back(vec4(u(rng) * 3.0f, u(rng) * 3.0f, u(rng) * 0.5f, 1.0f));
         col.push_back(vec4(c(rng), c(rng), c(rng), c(rng)));
     }
@@ -173,6 +201,14 @@ std::vector<Scene> scenes() {
     s = {};
     s.lambert = true;
     v.push_back(s);
+    for (int program = 0; program < 4; ++program) {
+        s = {};
+        s.small = true;
+        s.phong = program == 1;
+        s.lambert = program == 2;
+        s.constant = program == 3;
+        v.push_back(s);
+    }
     return v;
 }
 
@@ -242,6 +278,57 @@ TEST_F(SimdBuilds, KernelCasesGiveTheGeneralPixels) {
         }
     }
     setTriangleKernelCases(true);
+}
+
+// The kernel's path for small triangles (coverage of an 8x8-pixel block in 32-bit lanes)
+// against its general path, in every build and case: small triangles with each kind of
+// program, both common depth functions, a depth format without a case, polygon offset, a
+// scissor with odd edges (whose tiles take the general path) and the discarding probe. The
+// framebuffer's odd width and height give the right and top tiles odd edges too.
+TEST_F(SimdBuilds, SmallTriangleBlocksGiveTheGeneralPixels) {
+    std::vector<Scene> small;
+    for (CompareFunc c : {CompareFunc::Less, CompareFunc::LessEqual})
+        for (int program = 0; program < 4; ++program) {
+            Scene s;
+            s.small = true;
+            s.func = c;
+            s.phong = program == 1;
+            s.lambert = program == 2;
+            s.constant = program == 3;
+            small.push_back(s);
+        }
+    Scene s;
+    s.small = true;
+    s.format = DepthFormat::D32F;
+    s.func = CompareFunc::Greater;
+    small.push_back(s);
+    s.format = DepthFormat::D24S8;
+    s.func = CompareFunc::Less;
+    s.offset = true;
+    small.push_back(s);
+    s.offset = false;
+    s.scissor = true;
+    s.lambert = true;
+    small.push_back(s);
+    s = {};
+    s.small = true;
+    s.discard = true;
+    small.push_back(s);
+    for (SimdTarget t : {SimdTarget::Scalar, SimdTarget::Vector, SimdTarget::Avx2}) {
+        if (!simdTargetSupported(t)) continue;
+        ASSERT_TRUE(setSimdTarget(t));
+        for (size_t i = 0; i < small.size(); ++i) {
+            setSmallTriangleBlocks(false);
+            const Rendered general = render(small[i]);
+            setSmallTriangleBlocks(true);
+            const Rendered r = render(small[i]);
+            EXPECT_GT(general.fragments, 1000u) << "scene " << i;
+            EXPECT_EQ(r.fragments, general.fragments) << "scene " << i << ", " << simdTargetName(t);
+            EXPECT_TRUE(r.color == general.color) << "scene " << i << ", " << simdTargetName(t);
+            EXPECT_TRUE(r.depth == general.depth) << "scene " << i << ", " << simdTargetName(t);
+        }
+    }
+    setSmallTriangleBlocks(true);
 }
 
 // A program that reads inputs the kernel does not fill (varyings past its layout's count,
