@@ -76,10 +76,16 @@ void Framebuffer::clearColor(vec4 rgba, const Rect* scissor, const bool* mask) {
     const Rect r = clearRect(scissor);
     uint32_t packed;
     std::memcpy(&packed, c, 4);
+    // Eight pixels per copy of a 32-byte pattern where all channels are written (the colour
+    // may be caller memory of any alignment, so bytes are copied, not 32-bit words).
+    uint8_t pattern[32];
+    for (int i = 0; i < 8; ++i) std::memcpy(pattern + 4 * i, &packed, 4);
     for (int y = r.y; y < r.y + r.height; ++y) {
         uint8_t* p = color(r.x, y);
         if (all) {
-            for (int x = 0; x < r.width; ++x) std::memcpy(p + 4 * x, &packed, 4);
+            int x = 0;
+            for (; x + 8 <= r.width; x += 8) std::memcpy(p + 4 * x, pattern, 32);
+            for (; x < r.width; ++x) std::memcpy(p + 4 * x, &packed, 4);
         } else {
             for (int x = 0; x < r.width; ++x)
                 for (int k = 0; k < 4; ++k)
@@ -92,9 +98,14 @@ void Framebuffer::clearDepth(double z, const Rect* scissor) {
     if (depthFormat_ == DepthFormat::None) return;
     const uint32_t key = depthToKey(depthFormat_, z);
     const Rect r = clearRect(scissor);
+    // Eight keys per 32-byte copy (GCC's -O2 does not vectorise std::fill).
+    uint32_t pattern[8];
+    std::fill(pattern, pattern + 8, key);
     for (int y = r.y; y < r.y + r.height; ++y) {
-        uint32_t* row = depth_.data() + size_t(y) * size_t(width_);
-        std::fill(row + r.x, row + r.x + r.width, key);
+        uint32_t* row = depth_.data() + size_t(y) * size_t(width_) + size_t(r.x);
+        int x = 0;
+        for (; x + 8 <= r.width; x += 8) std::memcpy(row + x, pattern, sizeof pattern);
+        for (; x < r.width; ++x) row[x] = key;
     }
 }
 
