@@ -275,7 +275,8 @@ void Renderer::emitTriangle(const float* const (&v)[3], const PostVertex* const 
     }
     ClippedPolygon poly;
     WindowVertex w[MaxClippedVertices];
-    if ((c0 | c1 | c2) == 0) {
+    const bool clipped = (c0 | c1 | c2) != 0;
+    if (!clipped) {
         poly.count = 3;
         for (int i = 0; i < 3; ++i) {
             poly.v[i] = v[i];
@@ -332,7 +333,9 @@ void Renderer::emitTriangle(const float* const (&v)[3], const PostVertex* const 
             const float* const tv[3] = {poly.v[0], poly.v[i], poly.v[i + 1]};
             TriangleSetup t;
             bool triCcw;
-            if (!setupTriangle(tw, tv, provoking, b.clip, t, triCcw)) continue;
+            if (!setupTriangle(tw, tv, provoking, b.clip, t, triCcw, SetupFor::Raster,
+                               /*inGuardBand=*/!clipped))
+                continue;
             t.frontFacing = front;
             if (offsetOn)
                 t.depthOffset = polygonOffset(t, st.polygonOffset, b.frag.framebuffer->depthFormat());

@@ -74,10 +74,14 @@ static_assert(2.0 * (2.0 * GuardBandPixels * double(SubPixelScale)) < 2147483648
 
 bool setupTriangle(std::span<const WindowVertex, 3> w, const float* const (&vertex)[3],
                    const float* provoking, const PixelRect& clip, TriangleSetup& t, bool& ccw,
-                   SetupFor purpose) {
+                   SetupFor purpose, bool inGuardBand) {
     const bool raster = purpose == SetupFor::Raster;
-    for (const WindowVertex& v : w)
-        if (!snappable(v)) return false;
+    // A vertex with outcode 0 has x / w and y / w between the guard band planes (NaN and
+    // infinities count as outside there), so its window x and y lie within GuardBandPixels up
+    // to the rounding of the transform: well inside snappable's 2 * GuardBandPixels.
+    if (!inGuardBand)
+        for (const WindowVertex& v : w)
+            if (!snappable(v)) return false;
     int64_t X[3], Y[3];
     for (int i = 0; i < 3; ++i) {
         X[i] = snap(w[i].x);

@@ -99,10 +99,12 @@ enum class SetupFor : uint8_t { Raster, Plane };
 
 /// Sets up triangle (v0, v1, v2) given in window coordinates; returns false when it has zero
 /// area, and for Raster also when it covers no pixel centre within `clip` (out.bounds). `ccw`
-/// tells the caller the original winding (for culling).
+/// tells the caller the original winding (for culling). `inGuardBand`: the caller knows the
+/// vertices are finite and inside the guard band (unclipped vertices whose clip outcodes are
+/// all 0, clipper.h), so they need no test before snapping.
 bool setupTriangle(std::span<const WindowVertex, 3> w, const float* const (&vertex)[3],
                    const float* provoking, const PixelRect& clip, TriangleSetup& out, bool& ccw,
-                   SetupFor purpose = SetupFor::Raster);
+                   SetupFor purpose = SetupFor::Raster, bool inGuardBand = false);
 
 /// Polygon offset for a triangle (GL 4.6 §14.6.5): factor * max(|dz/dx|, |dz/dy|) +
 /// units * r, r from the depth format. Uses the snapped positions and window depths.
