@@ -5,6 +5,7 @@
 #include <array>
 #include <bit>
 #include <cmath>
+#include <cstring>
 
 #include "raster/vertex_processor.h"
 
@@ -55,11 +56,39 @@ ClipPlanes ClipPlanes::forViewport(const Viewport& vp, ClipDepth depth) {
     return p;
 }
 
-uint32_t ClipPlanes::outcode(const float* pos) const {
+uint32_t ClipPlanes::outcodeFull(const float* pos) const {
     const double d[4] = {pos[0], pos[1], pos[2], pos[3]};
     uint32_t code = 0;
     for (int i = 0; i < Count; ++i)
         if (!(distanceTo(*this, i, d) >= 0.0)) code |= 1u << i;  // NaN counts as outside
+    return code;
+}
+
+// Once per shaded vertex (issue #5: the full form was ~120 instructions a vertex, a tenth of
+// the 1M-triangle sphere's vertex work). For finite components the terms whose coefficient
+// is 0 (forViewport: see clipper.h) are each +-0: adding one to a non-zero sum leaves it
+// unchanged, and a sum of zeros is a zero, which the test (>= 0) takes as inside whatever its
+// sign; the coefficients are finite and the components below 2^128, so no product overflows
+// and none is NaN. So the two non-zero terms, summed in the full form's order, give the same
+// bits. A component that is infinite or NaN makes 0 * it NaN in the full form, so it goes
+// there.
+uint32_t ClipPlanes::outcode(const float* pos) const {
+    uint32_t bits[4];
+    std::memcpy(bits, pos, sizeof bits);
+    // An IEEE float is infinite or NaN exactly when its exponent bits are all ones.
+    const bool finite =
+        ((bits[0] & 0x7f800000u) != 0x7f800000u) & ((bits[1] & 0x7f800000u) != 0x7f800000u) &
+        ((bits[2] & 0x7f800000u) != 0x7f800000u) & ((bits[3] & 0x7f800000u) != 0x7f800000u);
+    if (!finite) return outcodeFull(pos);
+    const double x = pos[0], y = pos[1], z = pos[2], w = pos[3];
+    const double d[Count] = {
+        plane[Near][2] * z + plane[Near][3] * w, plane[Far][2] * z + plane[Far][3] * w,
+        plane[WPlane][3] * w + offset[WPlane],   plane[3][0] * x + plane[3][3] * w,
+        plane[4][0] * x + plane[4][3] * w,       plane[5][1] * y + plane[5][3] * w,
+        plane[6][1] * y + plane[6][3] * w,
+    };
+    uint32_t code = 0;
+    for (int i = 0; i < Count; ++i) code |= uint32_t(!(d[i] >= 0.0)) << i;
     return code;
 }
 

@@ -16,6 +16,9 @@
 namespace sgl {
 
 /// The clip planes of one draw: inside when dot(plane, (x, y, z, w)) + offset >= 0.
+/// forViewport's planes use only these coefficients (the others and the offsets are 0): near
+/// and far z and w; the w plane w and its offset; left and right x and w; bottom and top y
+/// and w. outcode relies on that.
 struct ClipPlanes {
     static constexpr int Count = 7;  // near, far, w, left, right, bottom, top
     double plane[Count][4];
@@ -23,8 +26,12 @@ struct ClipPlanes {
 
     /// Planes for a viewport (width, height > 0) and a clip-depth convention.
     static ClipPlanes forViewport(const Viewport& vp, ClipDepth depth);
-    /// Bit p set when `pos` is outside plane p.
+    /// Bit p set when `pos` is outside plane p (NaN distances count as outside): the test
+    /// dot(plane, pos) + offset >= 0, evaluated with only the non-zero terms when every
+    /// component is finite (see clipper.cpp), in full otherwise.
     uint32_t outcode(const float* pos) const;
+    /// The same test, always with the full dot products (the reference for outcode).
+    uint32_t outcodeFull(const float* pos) const;
 };
 
 /// A clipped polygon: up to MaxClippedVertices vertex pointers in ShadedVertices layout

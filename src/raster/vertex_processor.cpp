@@ -77,6 +77,11 @@ uint32_t shadeSlots(const Program& program, const VertexAttribs& in, uint32_t co
     pool.parallelFor(chunks, [&](uint32_t c) {
         uint32_t unwritten = 0;
         const uint32_t end = std::min(count, (c + 1) * ShadeChunk);
+        // In locals: the byte stores to `valid` may alias anything, so what is read through
+        // `out` would be read again for every slot.
+        float* const records = out.data.data();
+        const size_t stride = size_t(out.stride);
+        uint8_t* const valid = out.valid.data();
         // The chunk's slots to shade, MaxVertexBatch at a time through Program::vertices.
         uint32_t batchSlots[MaxVertexBatch], batchIndices[MaxVertexBatch];
         VertexOut outs[MaxVertexBatch];
@@ -87,8 +92,8 @@ uint32_t shadeSlots(const Program& program, const VertexAttribs& in, uint32_t co
             program.vertices(in, batchIndices, pending, outs);
             for (int k = 0; k < pending; ++k) {
                 const uint32_t slot = batchSlots[k];
-                const Shaded r = storeOutput(outs[k], varyingCount, out.at(slot));
-                out.valid[slot] = r == Shaded::Ok ? 1 : 0;
+                const Shaded r = storeOutput(outs[k], varyingCount, records + slot * stride);
+                valid[slot] = r == Shaded::Ok ? 1 : 0;
                 unwritten += r == Shaded::Unwritten ? 1 : 0;
             }
             pending = 0;
@@ -97,12 +102,12 @@ uint32_t shadeSlots(const Program& program, const VertexAttribs& in, uint32_t co
             // Other threads read these records last frame: requested for writing ahead, the
             // stores do not wait for those cores to give up their copies.
             if (slot + ShadeAhead < end) {
-                const float* next = out.at(slot + ShadeAhead);
+                const float* next = records + (slot + ShadeAhead) * stride;
                 prefetchForWrite(next);
-                prefetchForWrite(next + out.stride - 1);
+                prefetchForWrite(next + stride - 1);
             }
             if (used && !used[slot]) {
-                out.valid[slot] = 0;
+                valid[slot] = 0;
                 continue;
             }
             batchSlots[pending] = slot;
@@ -154,16 +159,23 @@ template <typename T>
 void markDense(const void* indices, size_t first, uint32_t count, uint32_t vertexCount, uint32_t lo,
                std::vector<uint32_t>& slots, std::vector<uint8_t>& used, ThreadPool& pool) {
     pool.parallelFor((count + ElementChunk - 1) / ElementChunk, [&](uint32_t c) {
+        // In locals: the byte stores below may alias anything, so values read through the
+        // captured references would be read again for every element (20 instructions an
+        // element where 8 do).
+        const uint8_t* const in = static_cast<const uint8_t*>(indices) + first * sizeof(T);
+        uint32_t* const out = slots.data();
+        uint8_t* const marks = used.data();
+        const uint32_t n = vertexCount, base = lo;
         const uint32_t end = std::min(count, (c + 1) * ElementChunk);
         for (uint32_t i = c * ElementChunk; i < end; ++i) {
-            const uint32_t index = indexAt<T>(indices, first + i);
-            if (index >= vertexCount) {
-                slots[i] = OutOfRangeSlot;
+            const uint32_t index = indexAt<T>(in, i);
+            if (index >= n) {
+                out[i] = OutOfRangeSlot;
                 continue;
             }
-            const uint32_t slot = index - lo;
-            slots[i] = slot;
-            std::atomic_ref<uint8_t> mark(used[slot]);
+            const uint32_t slot = index - base;
+            out[i] = slot;
+            std::atomic_ref<uint8_t> mark(marks[slot]);
             if (!mark.load(std::memory_order_relaxed)) mark.store(1, std::memory_order_relaxed);
         }
     });

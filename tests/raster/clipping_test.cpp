@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "math/transform.h"
+#include "raster/clipper.h"
 #include "raster/pipeline.h"
 #include "reference_raster.h"
 
@@ -451,6 +452,56 @@ TEST(Clipping, LinesCrossingTheNearPlaneStayOnTheirVisiblePart) {
         drawnLines += lit > 0;
     }
     EXPECT_GT(drawnLines, 150);
+}
+
+// ClipPlanes::outcode evaluates only the non-zero terms of forViewport's planes for finite
+// positions: it must give the bits of the full dot products for every position, with
+// viewports near and far from the origin, both clip-depth conventions, and components that
+// are 0, -0, denormal, huge, infinite or NaN. A mutation that drops the w plane's offset or
+// reads the wrong coefficient fails here.
+TEST(Clipping, OutcodesEqualTheFullDotProducts) {
+    std::mt19937 rng(77);
+    const float special[] = {0.0f,     -0.0f,     1e-45f,  -1e-45f,  1e-30f, 1.0f,
+                             -1.0f,    0.5f,      3.4e38f, -3.4e38f, 1e30f,  -1e30f,
+                             INFINITY, -INFINITY, NAN,     2.0f,     -2.0f,  1e-38f};
+    std::uniform_int_distribution<int> pick(0, int(std::size(special)) - 1), kind(0, 3);
+    std::uniform_real_distribution<float> u(-3.0f, 3.0f);
+    std::uniform_real_distribution<float> big(-1e6f, 1e6f);
+    const Viewport viewports[] = {{0, 0, 160, 120, 0.0f, 1.0f},
+                                  {-5000, 300, 1920, 1080, 0.25f, 0.75f},
+                                  {40000, -40000, 3, 7, 0.0f, 1.0f},
+                                  {-2000000000, 2000000000, 16384, 1, 1.0f, 0.0f}};
+    int checked = 0, inside = 0, outside = 0;
+    for (const Viewport& vp : viewports)
+        for (ClipDepth depth : {ClipDepth::NegativeOneToOne, ClipDepth::ZeroToOne}) {
+            const ClipPlanes planes = ClipPlanes::forViewport(vp, depth);
+            for (int n = 0; n < 20000; ++n) {
+                float pos[4];
+                for (float& c : pos) {
+                    switch (kind(rng)) {
+                        case 0:
+                            c = special[pick(rng)];
+                            break;
+                        case 1:
+                            c = big(rng);
+                            break;
+                        default:
+                            c = u(rng);
+                            break;
+                    }
+                }
+                if (n % 3 == 0) pos[3] = std::abs(u(rng)) + 0.1f;  // mostly in front
+                const uint32_t full = planes.outcodeFull(pos);
+                ASSERT_EQ(planes.outcode(pos), full)
+                    << "(" << pos[0] << ", " << pos[1] << ", " << pos[2] << ", " << pos[3]
+                    << ") viewport x " << vp.x << " depth " << int(depth);
+                ++checked;
+                (full == 0 ? inside : outside)++;
+            }
+        }
+    EXPECT_EQ(checked, 160000);
+    EXPECT_GT(inside, 1000);  // both answers occur
+    EXPECT_GT(outside, 1000);
 }
 
 // Lines take the front end's outcodes: both ends inside is drawn unclipped, both outside one
