@@ -157,13 +157,18 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
     constexpr uint32_t SlotChunk = 4096;
     pool.parallelFor((slots + SlotChunk - 1) / SlotChunk, [&](uint32_t c) {
         const uint32_t end = std::min(slots, (c + 1) * SlotChunk);
+        // In locals, so that the stores to the records do not make them be read again.
+        PostVertex* const records = post_.data();
+        const uint8_t* const valid = shaded_.valid.data();
+        const float* const shaded = shaded_.data.data();
+        const size_t stride = size_t(shaded_.stride);
         for (uint32_t i = c * SlotChunk; i < end; ++i) {
             // The front end's threads read these records last frame: requested for writing
             // ahead, the store does not wait for their copies to be given up (~250 ns).
-            prefetchForWrite(&post_[i], WriteAhead * sizeof(PostVertex));
-            const float* v = shaded_.at(i);
-            PostVertex& p = post_[i];
-            p.code = shaded_.valid[i] ? b.planes.outcode(v) : PostVertex::InvalidVertex;
+            prefetchForWrite(records + i, WriteAhead * sizeof(PostVertex));
+            const float* v = shaded + i * stride;
+            PostVertex& p = records[i];
+            p.code = valid[i] ? b.planes.outcode(v) : PostVertex::InvalidVertex;
             if (p.code == 0) {
                 const WindowVertex w = b.window.apply(v);
                 p.x = w.x;
