@@ -203,22 +203,38 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
             k.stats = DrawStats{};
             const size_t first = b.deferAll ? begin : begin + size_t(c) * ChunkPrimitives;
             const size_t last = b.deferAll ? end : std::min(end, first + ChunkPrimitives);
-            for (size_t i = first; i < last; ++i) {
-                // The vertex records of the primitive PostAhead places on: a mesh's indices
-                // jump about, and their misses would otherwise stall each primitive's setup.
-                if (i + PostAhead < last) {
-                    const AssembledPrimitive ahead = primitiveAt(i + PostAhead);
-                    for (int j = 0; j < nv; ++j)
-                        if (ahead.v[j] < slots) __builtin_prefetch(&post_[ahead.v[j]]);
+            // The loop compiled per vertex count, so that setupPrimitive has no loop or
+            // branch on it.
+            auto setupAll = [&]<int NV>() {
+                for (size_t i = first; i < last; ++i) {
+                    // The vertex records of the primitive PostAhead places on: a mesh's indices
+                    // jump about, and their misses would otherwise stall each primitive's
+                    // setup.
+                    if (i + PostAhead < last) {
+                        const AssembledPrimitive ahead = primitiveAt(i + PostAhead);
+                        for (int j = 0; j < NV; ++j)
+                            if (ahead.v[j] < slots) __builtin_prefetch(&post_[ahead.v[j]]);
+                    }
+                    // The set-up records are read by every thread that rasterizes their
+                    // tiles; written over in the next batch, their lines are requested for
+                    // writing ahead (without PREFETCHW the other core's copies cost each
+                    // thread about half its front-end speed on two cores).
+                    const TriangleSetup* out = k.triangles.data() + k.triangles.size();
+                    for (size_t o = 0; o < sizeof(TriangleSetup); o += CacheLine)
+                        prefetchForWrite(out, WriteAhead * sizeof(TriangleSetup) + o);
+                    setupPrimitive<NV>(primitiveAt(i), vertexEdgeFlags, b, k);
                 }
-                // The set-up records are read by every thread that rasterizes their tiles;
-                // written over in the next batch, their lines are requested for writing ahead
-                // (without PREFETCHW the other core's copies cost each thread about half its
-                // front-end speed on two cores).
-                const TriangleSetup* out = k.triangles.data() + k.triangles.size();
-                for (size_t o = 0; o < sizeof(TriangleSetup); o += CacheLine)
-                    prefetchForWrite(out, WriteAhead * sizeof(TriangleSetup) + o);
-                setupPrimitive(primitiveAt(i), nv, vertexEdgeFlags, b, k);
+            };
+            switch (nv) {
+                case 3:
+                    setupAll.template operator()<3>();
+                    break;
+                case 2:
+                    setupAll.template operator()<2>();
+                    break;
+                default:
+                    setupAll.template operator()<1>();
+                    break;
             }
             k.binner.resize(fb.width(), fb.height());
             binChunk(k, b.deferAll);
@@ -240,8 +256,10 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
     return stats;
 }
 
-void Renderer::setupPrimitive(const AssembledPrimitive& p, int nv, bool vertexEdgeFlags,
-                              Batch& b, Chunk& k) {
+template <int NV>
+void Renderer::setupPrimitive(const AssembledPrimitive& p, bool vertexEdgeFlags, Batch& b,
+                              Chunk& k) {
+    constexpr int nv = NV;
     bool ok = true;
     for (int i = 0; i < nv; ++i)
         ok = ok && p.v[i] != OutOfRangeSlot && !(post_[p.v[i]].code & PostVertex::InvalidVertex);
@@ -252,7 +270,7 @@ void Renderer::setupPrimitive(const AssembledPrimitive& p, int nv, bool vertexEd
     const float* v[3] = {shaded_.at(p.v[0]), nv > 1 ? shaded_.at(p.v[1]) : nullptr,
                          nv > 2 ? shaded_.at(p.v[2]) : nullptr};
     const float* pv = shaded_.at(p.provoking);
-    if (nv == 3) {
+    if constexpr (nv == 3) {
         const float* const tri[3] = {v[0], v[1], v[2]};
         uint8_t edges = p.edges;
         if (vertexEdgeFlags)
@@ -260,7 +278,7 @@ void Renderer::setupPrimitive(const AssembledPrimitive& p, int nv, bool vertexEd
                 if (!shaded_.edge[p.v[i]]) edges &= uint8_t(~(1u << i));
         const PostVertex* const post[3] = {&post_[p.v[0]], &post_[p.v[1]], &post_[p.v[2]]};
         emitTriangle(tri, post, pv, edges, b, k);
-    } else if (nv == 2) {
+    } else if constexpr (nv == 2) {
         const PostVertex* const post[2] = {&post_[p.v[0]], &post_[p.v[1]]};
         emitLine(v[0], v[1], pv, b.lineWidth, 0.0, true, b, k, post);
     } else {

@@ -82,8 +82,9 @@ private:
         float invW;
         uint32_t code;
     };
-    void setupPrimitive(const AssembledPrimitive& p, int nv, bool vertexEdgeFlags, Batch& b,
-                        Chunk& k);
+    /// Clips, sets up and stores one primitive of NV vertices (1, 2 or 3).
+    template <int NV>
+    void setupPrimitive(const AssembledPrimitive& p, bool vertexEdgeFlags, Batch& b, Chunk& k);
     void emitTriangle(const float* const (&v)[3], const PostVertex* const (&post)[3],
                       const float* provoking, uint8_t edges, Batch& b, Chunk& k);
     /// `post`: the ends' records when a and b are shaded vertices (not clipped or made).
