@@ -98,9 +98,10 @@ struct FrontEnd {
             const float* const v[3] = {shaded.at(slots[t]), shaded.at(slots[t + 1]),
                                        shaded.at(slots[t + 2])};
             const WindowVertex wv[3] = {wt.apply(v[0]), wt.apply(v[1]), wt.apply(v[2])};
+            const WindowVertex* const wvp[3] = {&wv[0], &wv[1], &wv[2]};
             TriangleSetup s;
             bool ccw;
-            if (setupTriangle(wv, v, v[2], clip, s, ccw)) tris.push_back(s);
+            if (setupTriangle(wvp, v, v[2], clip, s, ccw)) tris.push_back(s);
         }
     }
 };
@@ -176,8 +177,9 @@ void BM_Setup(benchmark::State& st) {
             const float* const v[3] = {fe.shaded.at(fe.slots[t]), fe.shaded.at(fe.slots[t + 1]),
                                        fe.shaded.at(fe.slots[t + 2])};
             const WindowVertex wv[3] = {wt.apply(v[0]), wt.apply(v[1]), wt.apply(v[2])};
+            const WindowVertex* const wvp[3] = {&wv[0], &wv[1], &wv[2]};
             bool ccw;
-            n += setupTriangle(wv, v, v[2], fe.clip, out[n], ccw);
+            n += setupTriangle(wvp, v, v[2], fe.clip, out[n], ccw);
         }
         benchmark::DoNotOptimize(n);
     }

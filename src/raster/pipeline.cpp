@@ -297,13 +297,16 @@ void Renderer::emitTriangle(const float* const (&v)[3], const PostVertex* const 
         return;
     }
     ClippedPolygon poly;
+    // The polygon's window vertices: an unclipped triangle's are its vertex records, as they
+    // lie; a clipped polygon's are computed into `w`.
     WindowVertex w[MaxClippedVertices];
+    const WindowVertex* wp[MaxClippedVertices];
     const bool clipped = (c0 | c1 | c2) != 0;
     if (!clipped) {
         poly.count = 3;
         for (int i = 0; i < 3; ++i) {
             poly.v[i] = v[i];
-            w[i] = {post[i]->x, post[i]->y, post[i]->z, post[i]->invW};
+            wp[i] = post[i];
         }
     } else {
         clipTriangle(b.planes, v[0], v[1], v[2], c0 | c1 | c2, b.varyings, k.arena, poly);
@@ -311,20 +314,23 @@ void Renderer::emitTriangle(const float* const (&v)[3], const PostVertex* const 
             ++stats.clippedAway;
             return;
         }
-        for (int i = 0; i < poly.count; ++i) w[i] = b.window.apply(poly.v[i]);
+        for (int i = 0; i < poly.count; ++i) {
+            w[i] = b.window.apply(poly.v[i]);
+            wp[i] = &w[i];
+        }
     }
 
     // Facing from the polygon's signed area in window coordinates (y up: CCW is positive),
     // GL 4.6 §14.6.1 (14.8).
     double area = 0.0;
     if (poly.count == 3) {  // the loop below, unrolled for the common unclipped triangle
-        area += w[0].x * w[1].y - w[1].x * w[0].y;
-        area += w[1].x * w[2].y - w[2].x * w[1].y;
-        area += w[2].x * w[0].y - w[0].x * w[2].y;
+        area += wp[0]->x * wp[1]->y - wp[1]->x * wp[0]->y;
+        area += wp[1]->x * wp[2]->y - wp[2]->x * wp[1]->y;
+        area += wp[2]->x * wp[0]->y - wp[0]->x * wp[2]->y;
     } else {
         for (int i = 0; i < poly.count; ++i) {
             const int j = i + 1 < poly.count ? i + 1 : 0;
-            area += w[i].x * w[j].y - w[j].x * w[i].y;
+            area += wp[i]->x * wp[j]->y - wp[j]->x * wp[i]->y;
         }
     }
     if (area == 0.0) {
@@ -346,13 +352,7 @@ void Renderer::emitTriangle(const float* const (&v)[3], const PostVertex* const 
     if (mode == PolygonMode::Fill) {
         // Fan-triangulate the clipped polygon.
         for (int i = 1; i + 1 < poly.count; ++i) {
-            // Vertices 0, i, i + 1: for the first triangle (all of an unclipped one) they are
-            // w[0 .. 2] as they lie.
-            WindowVertex fan[3];
-            if (i > 1) fan[0] = w[0], fan[1] = w[i], fan[2] = w[i + 1];
-            const std::span<const WindowVertex, 3> tw = i == 1
-                                                            ? std::span<const WindowVertex, 3>(w, 3)
-                                                            : std::span<const WindowVertex, 3>(fan);
+            const WindowVertex* const tw[3] = {wp[0], wp[i], wp[i + 1]};
             const float* const tv[3] = {poly.v[0], poly.v[i], poly.v[i + 1]};
             TriangleSetup t;
             bool triCcw;
@@ -374,7 +374,7 @@ void Renderer::emitTriangle(const float* const (&v)[3], const PostVertex* const 
     if (edges == 0) return;
     double offset = 0.0;
     if (offsetOn) {
-        const WindowVertex tw[3] = {w[0], w[1], w[2]};
+        const WindowVertex* const tw[3] = {wp[0], wp[1], wp[2]};
         const float* const tv[3] = {poly.v[0], poly.v[1], poly.v[2]};
         TriangleSetup t;
         bool triCcw;

@@ -76,12 +76,12 @@ private:
     /// What the front end reads of a shaded vertex, in one 32-byte record (one cache line
     /// at most) rather than three arrays: the clip outcode, or InvalidVertex when the vertex
     /// has no finite gl_Position; and for outcode 0 its window coordinates.
-    struct alignas(32) PostVertex {
+    /// A shaded vertex's clip outcode (`code`, or InvalidVertex) and, when that is 0, its
+    /// window coordinates: 32 bytes, two to a cache line.
+    struct alignas(32) PostVertex : WindowVertex {
         static constexpr uint32_t InvalidVertex = 1u << 31;
-        double x, y, z;
-        float invW;
-        uint32_t code;
     };
+    static_assert(sizeof(PostVertex) == 32);
     /// Clips, sets up and stores one primitive of NV vertices (1, 2 or 3).
     template <int NV>
     void setupPrimitive(const AssembledPrimitive& p, bool vertexEdgeFlags, Batch& b, Chunk& k);

@@ -72,7 +72,7 @@ PixelRect centresIn(int64_t xLo, int64_t xHi, int64_t yLo, int64_t yHi) {
 // so edge coefficients, their differences, fit TriangleSetup's 32-bit a and b.
 static_assert(2.0 * (2.0 * GuardBandPixels * double(SubPixelScale)) < 2147483648.0);
 
-bool setupTriangle(std::span<const WindowVertex, 3> w, const float* const (&vertex)[3],
+bool setupTriangle(const WindowVertex* const (&w)[3], const float* const (&vertex)[3],
                    const float* provoking, const PixelRect& clip, TriangleSetup& t, bool& ccw,
                    SetupFor purpose, bool inGuardBand) {
     const bool raster = purpose == SetupFor::Raster;
@@ -80,12 +80,12 @@ bool setupTriangle(std::span<const WindowVertex, 3> w, const float* const (&vert
     // infinities count as outside there), so its window x and y lie within GuardBandPixels up
     // to the rounding of the transform: well inside snappable's 2 * GuardBandPixels.
     if (!inGuardBand)
-        for (const WindowVertex& v : w)
-            if (!snappable(v)) return false;
+        for (const WindowVertex* v : w)
+            if (!snappable(*v)) return false;
     int64_t X[3], Y[3];
     for (int i = 0; i < 3; ++i) {
-        X[i] = snap(w[i].x);
-        Y[i] = snap(w[i].y);
+        X[i] = snap(w[i]->x);
+        Y[i] = snap(w[i]->y);
     }
     // Twice the signed area; coordinates < 2^24 so the products fit in 49 bits.
     int64_t area2 = (X[1] - X[0]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[1] - Y[0]);
@@ -106,8 +106,8 @@ bool setupTriangle(std::span<const WindowVertex, 3> w, const float* const (&vert
     for (int i = 0; i < 3; ++i) {
         x[i] = X[order[i]];
         y[i] = Y[order[i]];
-        t.z[i] = w[order[i]].z;
-        t.invW[i] = w[order[i]].invW;
+        t.z[i] = w[order[i]]->z;
+        t.invW[i] = w[order[i]]->invW;
         t.vertex[i] = vertex[order[i]];
     }
     // Unrolled, so that j and k are constants (a loop computes the two remainders per edge).

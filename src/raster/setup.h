@@ -5,7 +5,6 @@
 #pragma once
 
 #include <cstdint>
-#include <span>
 
 #include "raster/depth_format.h"
 #include "raster/state.h"
@@ -13,10 +12,13 @@
 namespace sgl {
 
 /// Window coordinates of a clip-space vertex: pixels for x, y; window depth for z (before
-/// clamping); 1 / w_clip in w.
+/// clamping); 1 / w_clip in w. `code` fills what would be padding: the front end's per-vertex
+/// records keep the vertex's clip outcode there (pipeline.h), so that set-up reads them where
+/// they lie.
 struct WindowVertex {
     double x, y, z;
     float invW;
+    uint32_t code = 0;
 };
 
 /// The mapping of one draw from clip space to window space.
@@ -102,7 +104,7 @@ enum class SetupFor : uint8_t { Raster, Plane };
 /// tells the caller the original winding (for culling). `inGuardBand`: the caller knows the
 /// vertices are finite and inside the guard band (unclipped vertices whose clip outcodes are
 /// all 0, clipper.h), so they need no test before snapping.
-bool setupTriangle(std::span<const WindowVertex, 3> w, const float* const (&vertex)[3],
+bool setupTriangle(const WindowVertex* const (&w)[3], const float* const (&vertex)[3],
                    const float* provoking, const PixelRect& clip, TriangleSetup& out, bool& ccw,
                    SetupFor purpose = SetupFor::Raster, bool inGuardBand = false);
 
