@@ -201,6 +201,7 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
             k.order.clear();
             k.arena.reset();
             k.stats = DrawStats{};
+            k.binner.resize(fb.width(), fb.height());
             const size_t first = b.deferAll ? begin : begin + size_t(c) * ChunkPrimitives;
             const size_t last = b.deferAll ? end : std::min(end, first + ChunkPrimitives);
             // The loop compiled per vertex count, so that setupPrimitive has no loop or
@@ -236,8 +237,7 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
                     setupAll.template operator()<1>();
                     break;
             }
-            k.binner.resize(fb.width(), fb.height());
-            binChunk(k, b.deferAll);
+            if (b.deferAll) binChunk(k);
         });
         // Depth bounds are kept only for a draw of several batches: the first batch starts
         // from none, and each later one reads what the earlier ones left.
@@ -363,7 +363,8 @@ void Renderer::emitTriangle(const float* const (&v)[3], const PostVertex* const 
             if (offsetOn)
                 t.depthOffset = polygonOffset(t, st.polygonOffset, b.frag.framebuffer->depthFormat());
             k.triangles.push_back(t);
-            k.order.push_back(makeCommand(CommandKind::Triangle, uint32_t(k.triangles.size() - 1)));
+            submit(k, makeCommand(CommandKind::Triangle, uint32_t(k.triangles.size() - 1)),
+                   t.bounds, b.deferAll);
         }
         return;
     }
@@ -418,7 +419,7 @@ void Renderer::emitLine(const float* a, const float* c, const float* provoking, 
     l.depthOffset = depthOffset;
     l.frontFacing = frontFacing;
     k.lines.push_back(l);
-    k.order.push_back(makeCommand(CommandKind::Line, uint32_t(k.lines.size() - 1)));
+    submit(k, makeCommand(CommandKind::Line, uint32_t(k.lines.size() - 1)), l.bounds, b.deferAll);
 }
 
 void Renderer::emitPoint(const float* v, double depthOffset, bool frontFacing, Batch& b,
@@ -435,11 +436,11 @@ void Renderer::emitPoint(const float* v, double depthOffset, bool frontFacing, B
     p.depthOffset = depthOffset;
     p.frontFacing = frontFacing;
     k.points.push_back(p);
-    k.order.push_back(makeCommand(CommandKind::Point, uint32_t(k.points.size() - 1)));
+    submit(k, makeCommand(CommandKind::Point, uint32_t(k.points.size() - 1)), p.bounds, b.deferAll);
 }
 
-void Renderer::binChunk(Chunk& k, bool painterSort) {
-    if (painterSort) {
+void Renderer::binChunk(Chunk& k) {
+    {
         // Farthest first by mean window depth (the "depth" of a polygon in the painter's
         // algorithm); a stable sort keeps submission order among equal depths.
         auto key = [&](uint32_t c) {

@@ -68,16 +68,15 @@ private:
         std::vector<TriangleSetup> triangles;
         std::vector<LineSetup> lines;
         std::vector<PointSetup> points;
-        std::vector<uint32_t> order;
+        std::vector<uint32_t> order;  ///< painter's mode: the commands, to be sorted
         Arena arena;
         Binner binner;
         DrawStats stats;
     };
     /// What the front end reads of a shaded vertex, in one 32-byte record (one cache line
-    /// at most) rather than three arrays: the clip outcode, or InvalidVertex when the vertex
-    /// has no finite gl_Position; and for outcode 0 its window coordinates.
-    /// A shaded vertex's clip outcode (`code`, or InvalidVertex) and, when that is 0, its
-    /// window coordinates: 32 bytes, two to a cache line.
+    /// at most) rather than three arrays: the clip outcode (WindowVertex::code), or
+    /// InvalidVertex when the vertex has no finite gl_Position; and for outcode 0 its window
+    /// coordinates.
     struct alignas(32) PostVertex : WindowVertex {
         static constexpr uint32_t InvalidVertex = 1u << 31;
     };
@@ -92,8 +91,16 @@ private:
                   double depthOffset, bool frontFacing, Batch& batch, Chunk& k,
                   const PostVertex* const* post = nullptr);
     void emitPoint(const float* v, double depthOffset, bool frontFacing, Batch& batch, Chunk& k);
-    /// Bins a chunk's commands (painter's mode sorts them farthest first before).
-    void binChunk(Chunk& k, bool painterSort);
+    /// A set-up command, in submission order: binned at once, or in painter's mode kept in
+    /// the chunk's order for binChunk.
+    static void submit(Chunk& k, uint32_t command, const PixelRect& bounds, bool painterSort) {
+        if (painterSort)
+            k.order.push_back(command);
+        else
+            k.binner.bin(command, bounds);
+    }
+    /// Painter's mode: sorts a chunk's commands farthest first, then bins them.
+    void binChunk(Chunk& k);
     /// Rasterizes chunks [0, n) tile by tile on the pool, then sums their statistics. With
     /// `readBounds` a triangle behind its tile's depth bound is skipped there; with
     /// `writeBounds` each visited tile's bound is updated for the draw's next batch.
