@@ -354,7 +354,7 @@ void Renderer::emitTriangle(const float* const (&v)[3], const PostVertex* const 
         for (int i = 1; i + 1 < poly.count; ++i) {
             const WindowVertex* const tw[3] = {wp[0], wp[i], wp[i + 1]};
             const float* const tv[3] = {poly.v[0], poly.v[i], poly.v[i + 1]};
-            TriangleSetup t;
+            TriangleSetup& t = k.triangles.next();
             bool triCcw;
             if (!setupTriangle(tw, tv, provoking, b.clip, t, triCcw, SetupFor::Raster,
                                /*inGuardBand=*/!clipped))
@@ -362,7 +362,7 @@ void Renderer::emitTriangle(const float* const (&v)[3], const PostVertex* const 
             t.frontFacing = front;
             if (offsetOn)
                 t.depthOffset = polygonOffset(t, st.polygonOffset, b.frag.framebuffer->depthFormat());
-            k.triangles.push_back(t);
+            k.triangles.push();
             submit(k, makeCommand(CommandKind::Triangle, uint32_t(k.triangles.size() - 1)),
                    t.bounds, b.deferAll);
         }

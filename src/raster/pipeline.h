@@ -4,6 +4,7 @@
 // -> fragment operations. Start reading here; docs/ARCHITECTURE.md maps each stage to its file.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -58,6 +59,35 @@ public:
 
 private:
     struct Batch;
+    /// Set-up records written where they will stay: next() is the slot past the last (its
+    /// contents are whatever it held), push() keeps what was written there. The front end sets
+    /// a triangle up in place this way, where building it aside and appending it copied 152
+    /// bytes per triangle. Capacity is kept from batch to batch.
+    template <class T>
+    class Records {
+      public:
+        T& next() {
+            if (size_ == capacity_) grow();
+            return data_[size_];
+        }
+        void push() { ++size_; }
+        void clear() { size_ = 0; }
+        size_t size() const { return size_; }
+        T* data() { return data_.get(); }
+        T& operator[](size_t i) { return data_[i]; }
+        const T& operator[](size_t i) const { return data_[i]; }
+
+      private:
+        void grow() {
+            const size_t capacity = capacity_ ? 2 * capacity_ : 1024;
+            std::unique_ptr<T[]> grown(new T[capacity]);
+            std::copy(data_.get(), data_.get() + size_, grown.get());
+            data_ = std::move(grown);
+            capacity_ = capacity;
+        }
+        std::unique_ptr<T[]> data_;
+        size_t size_ = 0, capacity_ = 0;
+    };
     /// One work item of the parallel front end: the set-up primitives of a run of
     /// consecutive assembled primitives, their commands in submission order, the clipped
     /// vertices they point into, their own tile bins and statistics. Chunks are replayed in
@@ -65,7 +95,7 @@ private:
     /// different threads and their vectors' ends change per primitive, so no two share a cache
     /// line (128: the pair of lines that x86 cores prefetch together).
     struct alignas(128) Chunk {
-        std::vector<TriangleSetup> triangles;
+        Records<TriangleSetup> triangles;
         std::vector<LineSetup> lines;
         std::vector<PointSetup> points;
         std::vector<uint32_t> order;  ///< painter's mode: the commands, to be sorted
