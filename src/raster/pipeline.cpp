@@ -260,10 +260,15 @@ template <int NV>
 void Renderer::setupPrimitive(const AssembledPrimitive& p, bool vertexEdgeFlags, Batch& b,
                               Chunk& k) {
     constexpr int nv = NV;
-    bool ok = true;
-    for (int i = 0; i < nv; ++i)
-        ok = ok && p.v[i] != OutOfRangeSlot && !(post_[p.v[i]].code & PostVertex::InvalidVertex);
-    if (!ok) {
+    // Without branches per vertex: every slot in range, then no vertex invalid.
+    bool inRange = true;
+    for (int i = 0; i < nv; ++i) inRange &= p.v[i] != OutOfRangeSlot;
+    uint32_t codes = PostVertex::InvalidVertex;
+    if (inRange) {
+        codes = 0;
+        for (int i = 0; i < nv; ++i) codes |= post_[p.v[i]].code;
+    }
+    if (codes & PostVertex::InvalidVertex) {
         ++k.stats.invalid;
         return;
     }
@@ -277,9 +282,7 @@ void Renderer::setupPrimitive(const AssembledPrimitive& p, bool vertexEdgeFlags,
             for (int i = 0; i < 3; ++i)
                 if (!shaded_.edge[p.v[i]]) edges &= uint8_t(~(1u << i));
         const PostVertex* const post[3] = {&post_[p.v[0]], &post_[p.v[1]], &post_[p.v[2]]};
-        if ((post[0]->code | post[1]->code | post[2]->code) == 0 &&
-            emitUnclippedFill(tri, post, pv, b, k))
-            return;
+        if (codes == 0 && emitUnclippedFill(tri, post, pv, b, k)) return;
         emitTriangle(tri, post, pv, edges, b, k);
     } else if constexpr (nv == 2) {
         const PostVertex* const post[2] = {&post_[p.v[0]], &post_[p.v[1]]};
