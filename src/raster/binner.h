@@ -5,10 +5,13 @@
 // rasterized in any order or in parallel with identical results.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
+#include "raster/limits.h"
 #include "raster/setup.h"
+#include "util/prefetch.h"
 
 namespace sgl {
 
@@ -24,7 +27,27 @@ class Binner {
 public:
     /// Tiles covering a width x height framebuffer.
     void resize(int width, int height);
-    void bin(uint32_t command, const PixelRect& bounds);
+    /// Appends `command` to the list of every tile that `bounds` (pixels, inclusive) touches.
+    /// Inline, once per set-up primitive: the range and the rows' lists are taken into locals,
+    /// since each append's stores could otherwise alias them (~60 instructions a primitive as
+    /// a call, most of a million-triangle frame's binning).
+    void bin(uint32_t command, const PixelRect& bounds) {
+        if (bounds.empty()) return;
+        const int tx0 = std::max(0, bounds.x0 >> TileSizeLog2);
+        const int ty0 = std::max(0, bounds.y0 >> TileSizeLog2);
+        const int tx1 = std::min(tilesX_ - 1, bounds.x1 >> TileSizeLog2);
+        const int ty1 = std::min(tilesY_ - 1, bounds.y1 >> TileSizeLog2);
+        const size_t stride = size_t(tilesX_);
+        std::vector<uint32_t>* row = tiles_.data() + size_t(ty0) * stride;
+        for (int ty = ty0; ty <= ty1; ++ty, row += stride)
+            for (int tx = tx0; tx <= tx1; ++tx) {
+                std::vector<uint32_t>& list = row[tx];
+                // The rasterizing threads read this list in the last batch: its next line is
+                // requested for writing ahead, so the store need not wait for their copies.
+                prefetchForWrite(list.data() + list.size(), CacheLine);
+                list.push_back(command);
+            }
+    }
     void clear();
 
     int tilesX() const { return tilesX_; }
@@ -34,12 +57,10 @@ public:
     }
     /// The pixels of tile (tx, ty), clipped to the framebuffer.
     PixelRect tileRect(int tx, int ty) const;
-    bool empty() const { return binned_ == 0; }
 
-private:
+  private:
     int width_ = 0, height_ = 0, tilesX_ = 0, tilesY_ = 0;
     std::vector<std::vector<uint32_t>> tiles_;
-    uint64_t binned_ = 0;
 };
 
 }  // namespace sgl
