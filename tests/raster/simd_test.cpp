@@ -242,20 +242,48 @@ TEST_F(SimdBuilds, EveryBuildGivesTheScalarPixels) {
     }
 }
 
-// The kernel's cases compiled for common states (depth test and writes on, D24S8, Less or
-// LessEqual, the fast path, with and without a DirectColor program) against the general case,
-// which reads the same choices from the context, in every build.
-TEST_F(SimdBuilds, KernelCasesGiveTheGeneralPixels) {
-    std::vector<Scene> cased;
+// The probe, Blinn-Phong, Gouraud and constant programs, each with Less and LessEqual: the
+// kernel's common cases.
+std::vector<Scene> everyProgram(bool small) {
+    std::vector<Scene> v;
     for (CompareFunc c : {CompareFunc::Less, CompareFunc::LessEqual})
         for (int program = 0; program < 4; ++program) {
             Scene s;
+            s.small = small;
             s.func = c;
             s.phong = program == 1;
             s.lambert = program == 2;
             s.constant = program == 3;
-            cased.push_back(s);
+            v.push_back(s);
         }
+    return v;
+}
+
+// Renders each scene in each kernel build with a fast path turned off by `enable(false)`
+// (the reference) and on, and expects the same fragment count, colour and depth.
+void expectFastPathKeepsPixels(const std::vector<Scene>& scenes, void (*enable)(bool)) {
+    for (SimdTarget t : {SimdTarget::Scalar, SimdTarget::Vector, SimdTarget::Avx2}) {
+        if (!simdTargetSupported(t)) continue;
+        ASSERT_TRUE(setSimdTarget(t));
+        for (size_t i = 0; i < scenes.size(); ++i) {
+            enable(false);
+            const Rendered general = render(scenes[i]);
+            enable(true);
+            const Rendered r = render(scenes[i]);
+            EXPECT_GT(general.fragments, 1000u) << "scene " << i;
+            EXPECT_EQ(r.fragments, general.fragments) << "scene " << i << ", " << simdTargetName(t);
+            EXPECT_TRUE(r.color == general.color) << "scene " << i << ", " << simdTargetName(t);
+            EXPECT_TRUE(r.depth == general.depth) << "scene " << i << ", " << simdTargetName(t);
+        }
+    }
+    enable(true);
+}
+
+// The kernel's cases compiled for common states (depth test and writes on, D24S8, Less or
+// LessEqual, the fast path, with and without a DirectColor program) against the general case,
+// which reads the same choices from the context, in every build.
+TEST_F(SimdBuilds, KernelCasesGiveTheGeneralPixels) {
+    std::vector<Scene> cased = everyProgram(/*small=*/false);
     Scene s;
     s.offset = true;
     cased.push_back(s);
@@ -263,21 +291,7 @@ TEST_F(SimdBuilds, KernelCasesGiveTheGeneralPixels) {
     s.scissor = true;
     s.lambert = true;
     cased.push_back(s);
-    for (SimdTarget t : {SimdTarget::Scalar, SimdTarget::Vector, SimdTarget::Avx2}) {
-        if (!simdTargetSupported(t)) continue;
-        ASSERT_TRUE(setSimdTarget(t));
-        for (size_t i = 0; i < cased.size(); ++i) {
-            setTriangleKernelCases(false);
-            const Rendered general = render(cased[i]);
-            setTriangleKernelCases(true);
-            const Rendered r = render(cased[i]);
-            EXPECT_GT(general.fragments, 1000u) << "scene " << i;
-            EXPECT_EQ(r.fragments, general.fragments) << "scene " << i << ", " << simdTargetName(t);
-            EXPECT_TRUE(r.color == general.color) << "scene " << i << ", " << simdTargetName(t);
-            EXPECT_TRUE(r.depth == general.depth) << "scene " << i << ", " << simdTargetName(t);
-        }
-    }
-    setTriangleKernelCases(true);
+    expectFastPathKeepsPixels(cased, setTriangleKernelCases);
 }
 
 // The kernel's path for small triangles (coverage of an 8x8-pixel block in 32-bit lanes)
@@ -286,17 +300,7 @@ TEST_F(SimdBuilds, KernelCasesGiveTheGeneralPixels) {
 // scissor with odd edges (whose tiles take the general path) and the discarding probe. The
 // framebuffer's odd width and height give the right and top tiles odd edges too.
 TEST_F(SimdBuilds, SmallTriangleBlocksGiveTheGeneralPixels) {
-    std::vector<Scene> small;
-    for (CompareFunc c : {CompareFunc::Less, CompareFunc::LessEqual})
-        for (int program = 0; program < 4; ++program) {
-            Scene s;
-            s.small = true;
-            s.func = c;
-            s.phong = program == 1;
-            s.lambert = program == 2;
-            s.constant = program == 3;
-            small.push_back(s);
-        }
+    std::vector<Scene> small = everyProgram(/*small=*/true);
     Scene s;
     s.small = true;
     s.format = DepthFormat::D32F;
@@ -314,21 +318,7 @@ TEST_F(SimdBuilds, SmallTriangleBlocksGiveTheGeneralPixels) {
     s.small = true;
     s.discard = true;
     small.push_back(s);
-    for (SimdTarget t : {SimdTarget::Scalar, SimdTarget::Vector, SimdTarget::Avx2}) {
-        if (!simdTargetSupported(t)) continue;
-        ASSERT_TRUE(setSimdTarget(t));
-        for (size_t i = 0; i < small.size(); ++i) {
-            setSmallTriangleBlocks(false);
-            const Rendered general = render(small[i]);
-            setSmallTriangleBlocks(true);
-            const Rendered r = render(small[i]);
-            EXPECT_GT(general.fragments, 1000u) << "scene " << i;
-            EXPECT_EQ(r.fragments, general.fragments) << "scene " << i << ", " << simdTargetName(t);
-            EXPECT_TRUE(r.color == general.color) << "scene " << i << ", " << simdTargetName(t);
-            EXPECT_TRUE(r.depth == general.depth) << "scene " << i << ", " << simdTargetName(t);
-        }
-    }
-    setSmallTriangleBlocks(true);
+    expectFastPathKeepsPixels(small, setSmallTriangleBlocks);
 }
 
 // A program that reads inputs the kernel does not fill (varyings past its layout's count,
