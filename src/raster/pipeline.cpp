@@ -32,6 +32,31 @@ constexpr size_t ChunkPrimitives = 1 << 10;
 /// records) are requested for writing, in records.
 constexpr size_t WriteAhead = 16;
 
+/// Twice the signed area of triangle (a, b, c) in window coordinates (y up: CCW positive).
+double signedArea2(const WindowVertex& a, const WindowVertex& b, const WindowVertex& c) {
+    double area = 0.0;
+    area += a.x * b.y - b.x * a.y;
+    area += b.x * c.y - c.x * b.y;
+    area += c.x * a.y - a.x * c.y;
+    return area;
+}
+
+/// Facing from a polygon's signed area (GL 4.6 §14.6.1 (14.8)) into `front`; false, counted
+/// as culled, when the polygon has no area or its face is culled.
+bool facingKept(double area, const PipelineState& st, DrawStats& stats, bool& front) {
+    if (area == 0.0) {
+        ++stats.culled;
+        return false;
+    }
+    front = (st.frontFace == FrontFace::CCW) == (area > 0.0);
+    if (st.cull == CullMode::FrontAndBack || (st.cull == CullMode::Front && front) ||
+        (st.cull == CullMode::Back && !front)) {
+        ++stats.culled;
+        return false;
+    }
+    return true;
+}
+
 }  // namespace
 
 /// No depth bound known for a tile (a real bound is a key; keys are below 2^32 - 1, the
@@ -294,24 +319,12 @@ void Renderer::setupPrimitive(const AssembledPrimitive& p, bool vertexEdgeFlags,
 
 bool Renderer::emitUnclippedFill(const float* const (&v)[3], const PostVertex* const (&post)[3],
                                  const float* provoking, Batch& b, Chunk& k) {
-    // emitTriangle's steps for this case, in its order and with its expressions, without the
-    // clipper's polygon (a small frame, no fan loop): -2% of the 1M-triangle sphere's
+    // emitTriangle's steps for this case, with its helpers, without the clipper's
+    // polygon (a small frame, no fan loop): -2% of the 1M-triangle sphere's
     // instructions.
     const PipelineState& st = *b.state;
-    double area = 0.0;
-    area += post[0]->x * post[1]->y - post[1]->x * post[0]->y;
-    area += post[1]->x * post[2]->y - post[2]->x * post[1]->y;
-    area += post[2]->x * post[0]->y - post[0]->x * post[2]->y;
-    if (area == 0.0) {
-        ++k.stats.culled;
-        return true;
-    }
-    const bool front = (st.frontFace == FrontFace::CCW) == (area > 0.0);
-    if (st.cull == CullMode::FrontAndBack || (st.cull == CullMode::Front && front) ||
-        (st.cull == CullMode::Back && !front)) {
-        ++k.stats.culled;
-        return true;
-    }
+    bool front;
+    if (!facingKept(signedArea2(*post[0], *post[1], *post[2]), st, k.stats, front)) return true;
     const PolygonMode mode = front ? st.polygonModeFront : st.polygonModeBack;
     if (mode != PolygonMode::Fill || st.polygonOffset.fill) return false;
     const WindowVertex* const tw[3] = {post[0], post[1], post[2]};
@@ -365,26 +378,15 @@ void Renderer::emitTriangle(const float* const (&v)[3], const PostVertex* const 
     // GL 4.6 §14.6.1 (14.8).
     double area = 0.0;
     if (poly.count == 3) {  // the loop below, unrolled for the common unclipped triangle
-        area += wp[0]->x * wp[1]->y - wp[1]->x * wp[0]->y;
-        area += wp[1]->x * wp[2]->y - wp[2]->x * wp[1]->y;
-        area += wp[2]->x * wp[0]->y - wp[0]->x * wp[2]->y;
+        area = signedArea2(*wp[0], *wp[1], *wp[2]);
     } else {
         for (int i = 0; i < poly.count; ++i) {
             const int j = i + 1 < poly.count ? i + 1 : 0;
             area += wp[i]->x * wp[j]->y - wp[j]->x * wp[i]->y;
         }
     }
-    if (area == 0.0) {
-        ++stats.culled;
-        return;
-    }
-    const bool ccw = area > 0.0;
-    const bool front = (st.frontFace == FrontFace::CCW) == ccw;
-    if (st.cull == CullMode::FrontAndBack || (st.cull == CullMode::Front && front) ||
-        (st.cull == CullMode::Back && !front)) {
-        ++stats.culled;
-        return;
-    }
+    bool front;
+    if (!facingKept(area, st, stats, front)) return;
     const PolygonMode mode = front ? st.polygonModeFront : st.polygonModeBack;
     const bool offsetOn = (mode == PolygonMode::Fill && st.polygonOffset.fill) ||
                           (mode == PolygonMode::Line && st.polygonOffset.line) ||
