@@ -38,9 +38,15 @@ struct Scene {
 
 void frame(int index, void* user) {
     Scene& s = *static_cast<Scene*>(user);
-    s.fb->clearColor(sgl::vec4(bench_clear[0], bench_clear[1], bench_clear[2], bench_clear[3]));
-    s.fb->clearDepth(1.0);
-    if (s.args->mode == MODE_CLEAR) return;
+    // Fast clears: applied by the draw's tiles, or (clear mode) by resolveClears, the frame's
+    // glFinish.
+    s.fb->deferClearColor(
+        sgl::vec4(bench_clear[0], bench_clear[1], bench_clear[2], bench_clear[3]));
+    s.fb->deferClearDepth(1.0);
+    if (s.args->mode == MODE_CLEAR) {
+        s.renderer.resolveClears(*s.fb);
+        return;
+    }
     float mv[16];
     bench_modelview(index, mv);
     const sgl::Transforms xf = sgl::Transforms::from(s.clipFromEye, toMat4(mv));

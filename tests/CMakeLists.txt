@@ -35,6 +35,7 @@ softgl_add_test(softgl_raster_test
           raster/simd_test.cpp
           raster/direct_color_test.cpp
           raster/vertex_processor_test.cpp
+          raster/fast_clear_test.cpp
   LIBS softgl_raster softgl_shader softgl_math softgl_util)
 target_include_directories(softgl_raster_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The SIMD builds of the triangle kernel and of the fragment-stage lanes define nothing outside

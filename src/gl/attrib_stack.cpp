@@ -12,7 +12,8 @@ void Context::pushAttrib(GLbitfield mask) {
     if (int(attribStack_.size()) >= MaxAttribStackDepth) return setError(GL_STACK_OVERFLOW);
     AttribFrame f;
     f.mask = mask;
-    f.color = color_, f.texCoord = texCoord_, f.normal = normal_, f.edgeFlag = edgeFlag_;
+    f.color = current_.color, f.texCoord = current_.texCoord, f.normal = current_.normal,
+    f.edgeFlag = current_.edgeFlag != 0.0f;
     f.state = state_;
     f.lineWidth = lineWidth_, f.pointSize = pointSize_;
     f.cullEnabled = cullEnabled_, f.cullFace = cullFace_, f.frontFace = frontFace_;
@@ -40,7 +41,8 @@ void Context::popAttrib() {
         if (auto it = f.inertCaps.find(cap); it != f.inertCaps.end()) inertCaps_[cap] = it->second;
     };
     if (m & GL_CURRENT_BIT) {
-        color_ = f.color, texCoord_ = f.texCoord, normal_ = f.normal, edgeFlag_ = f.edgeFlag;
+        current_.color = f.color, current_.texCoord = f.texCoord, current_.normal = f.normal,
+        current_.edgeFlag = f.edgeFlag ? 1.0f : 0.0f;
     }
     if (m & GL_POINT_BIT) {
         state_.pointSize = s.pointSize;

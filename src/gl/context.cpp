@@ -159,6 +159,7 @@ Context::Context() {
 Context::~Context() = default;
 
 void Context::bindFramebuffer(Framebuffer&& fb) {
+    resolveClears();
     fb_.emplace(std::move(fb));
     if (!viewportSet_) {
         state_.viewport.x = state_.viewport.y = 0;
@@ -193,8 +194,10 @@ void Context::clear(GLbitfield mask) {
     if (mask & ~Known) return setError(GL_INVALID_VALUE);
     if (!fb_) return;
     const Rect* sc = state_.scissorTest ? &state_.scissor : nullptr;
-    if (mask & GL_COLOR_BUFFER_BIT) fb_->clearColor(clearColor_, sc, state_.colorWrite);
-    if ((mask & GL_DEPTH_BUFFER_BIT) && state_.depthWrite) fb_->clearDepth(clearDepth_, sc);
+    // Deferred (issue #5's fast clears): the next draw clears each tile as it rasterizes it,
+    // and framebuffer(), glFlush and glFinish apply what is left.
+    if (mask & GL_COLOR_BUFFER_BIT) fb_->deferClearColor(clearColor_, sc, state_.colorWrite);
+    if ((mask & GL_DEPTH_BUFFER_BIT) && state_.depthWrite) fb_->deferClearDepth(clearDepth_, sc);
     // softgl has no stencil or accumulation buffer (docs/GL.md): those bits clear nothing.
 }
 
@@ -551,10 +554,9 @@ void Context::begin(GLenum mode) {
     vertices_.clear();
 }
 
-void Context::vertex(float x, float y, float z, float w) {
-    // Outside glBegin/glEnd a vertex has no effect (GL 1.5 §2.6.3: undefined; we ignore it).
-    if (!primitive_) return;
-    vertices_.push_back({{x, y, z, w}, color_, normal_, edgeFlag_ ? 1.0f : 0.0f, texCoord_});
+void Context::vertexAndDrawPart(float x, float y, float z, float w) {
+    ImmediateVertex& v = vertices_.emplace_back(current_);
+    v.position = {x, y, z, w};
     if (vertices_.size() >= immediatePartVertices_) drawImmediatePart();
 }
 
@@ -596,15 +598,11 @@ void Context::drawImmediatePart() {
 }
 
 void Context::color(float r, float g, float b, float a) {
-    color_ = {r, g, b, a};
+    current_.color = {r, g, b, a};
     trackColorMaterial();
 }
 
-void Context::normal(float x, float y, float z) { normal_ = {x, y, z}; }
-
-void Context::texCoord(float s, float t, float r, float q) { texCoord_ = {s, t, r, q}; }
-
-void Context::edgeFlag(bool flag) { edgeFlag_ = flag; }
+void Context::edgeFlag(bool flag) { current_.edgeFlag = flag ? 1.0f : 0.0f; }
 
 void Context::rect(float x1, float y1, float x2, float y2) {
     // GL 1.5 §2.10: exactly Begin(POLYGON) with the four corners counter-clockwise from
@@ -693,11 +691,11 @@ void Context::draw(GLenum mode, VertexAttribs& attribs, const DrawCall& callIn) 
     f.alphaFunc = toCompareFunc(alphaFunc_).value_or(CompareFunc::Always);
     f.alphaRef = alphaRef_;
     // Current values for attributes without arrays (GL 1.5 §2.8).
-    attribs.attrib[attrib::Color].constant = color_;
-    if (!attribs.attrib[attrib::Color].data) f.constantColor = color_;
-    attribs.attrib[attrib::Normal].constant = vec4(normal_, 0.0f);
-    attribs.attrib[attrib::TexCoord].constant = texCoord_;
-    attribs.edgeFlag.constant = vec4(edgeFlag_ ? 1.0f : 0.0f, 0, 0, 1);
+    attribs.attrib[attrib::Color].constant = current_.color;
+    if (!attribs.attrib[attrib::Color].data) f.constantColor = current_.color;
+    attribs.attrib[attrib::Normal].constant = vec4(current_.normal, 0.0f);
+    attribs.attrib[attrib::TexCoord].constant = current_.texCoord;
+    attribs.edgeFlag.constant = vec4(current_.edgeFlag, 0, 0, 1);
     const FixedFunctionProgram program(f);
     // Inputs here are always valid, so the draw cannot fail; a failure would be a bug in gl/.
     (void)renderer_.draw(*fb_, pipelineState(), program, attribs, call);
@@ -715,7 +713,7 @@ static_assert(sizeof(ImmediateVertex) == 16 * sizeof(float));
 
 uint64_t hashRecord(const ImmediateVertex& v) {
     // Two independent chains over the record's eight 64-bit words, so the multiplies overlap
-    // (collisions only cost a comparison: equal records are found by memcmp).
+    // (collisions only cost a comparison: equal records are found by sameRecord).
     uint64_t w[sizeof(ImmediateVertex) / 8];
     std::memcpy(w, &v, sizeof w);
     uint64_t h0 = 0x9e3779b97f4a7c15ull, h1 = 0xc2b2ae3d27d4eb4full;
@@ -727,6 +725,19 @@ uint64_t hashRecord(const ImmediateVertex& v) {
     return h ^ (h >> 29);
 }
 
+// memcmp(&a, &b, sizeof a) == 0, inline: the records' four 16-byte pieces XORed and ORed into
+// one, which is zero exactly when every byte matches (~13 instructions, where the library
+// call cost more than the rest of a probe and a loop over words was not vectorised well).
+bool sameRecord(const ImmediateVertex& a, const ImmediateVertex& b) {
+    using V = uint64_t __attribute__((vector_size(16)));
+    V x[4], y[4];
+    std::memcpy(x, &a, sizeof x);
+    std::memcpy(y, &b, sizeof y);
+    const V d = ((x[0] ^ y[0]) | (x[1] ^ y[1])) | ((x[2] ^ y[2]) | (x[3] ^ y[3]));
+    return (d[0] | d[1]) == 0;
+}
+static_assert(sizeof(ImmediateVertex) == 4 * 16);
+
 }  // namespace
 
 bool Context::dedupeVertices(const std::vector<ImmediateVertex>& v, size_t count) {
@@ -735,42 +746,73 @@ bool Context::dedupeVertices(const std::vector<ImmediateVertex>& v, size_t count
     // compared byte for byte, so merged vertices have identical inputs and, the vertex stage
     // being a function of its inputs, identical outputs: the image is the same.
     if (count < 96) return false;
+    // Worth an indexed draw only when a good share repeats: at most 3/4 of the records
+    // distinct. The scan stops as soon as more are (a stream with no repeats costs half).
+    const size_t limit = count * 3 / 4;
+    // The table holds the distinct records at most half full. It starts at count / 2 slots
+    // (a mesh's count / 6 distinct records fit, in 512 KiB for 262,140 vertices: the second
+    // level cache, where 2 x count slots were 2 MiB) and grows 4x when that fills.
     size_t cap = 256;
-    while (cap < 2 * count) cap *= 2;
+    while (cap < count / 2) cap *= 2;
     dedupeTable_.assign(cap, UINT32_MAX);
     uniqueVertices_.clear();
+    uniqueVertices_.reserve(limit + 1);
     dedupeIndices_.resize(count);
-    // The hashes first (independent, so they overlap), then the probes. The table is larger
-    // than the caches for a big mesh and its slots are random: each vertex's slot is requested
-    // Ahead vertices early, and the record it holds half that early (at 16 the load of that
-    // slot still waited on memory: 64 is ~3% faster on a 262,140-vertex part).
+    // The hashes first (independent, so they overlap), then the probes. Each vertex's slot
+    // is requested Ahead vertices early, and the record it holds half that early (at 16 the
+    // load of that slot still waited on memory: 64 is ~3% faster on a 262,140-vertex part).
+    // Arrays in locals: the stores below would otherwise make every member be read again.
     dedupeHashes_.resize(count);
-    for (size_t i = 0; i < count; ++i) dedupeHashes_[i] = hashRecord(v[i]) & (cap - 1);
-    constexpr size_t Ahead = 64;
-    for (size_t i = 0; i < count; ++i) {
-        if (i + Ahead < count) __builtin_prefetch(&dedupeTable_[dedupeHashes_[i + Ahead]]);
-        if (i + Ahead / 2 < count) {
-            const uint32_t u = dedupeTable_[dedupeHashes_[i + Ahead / 2]];
-            if (u != UINT32_MAX) __builtin_prefetch(&uniqueVertices_[u]);
+    const ImmediateVertex* const in = v.data();
+    uint32_t* const hashes = dedupeHashes_.data();
+    uint32_t* table = dedupeTable_.data();
+    uint32_t* const indices = dedupeIndices_.data();
+    uint32_t mask = uint32_t(cap - 1);
+    for (size_t i = 0; i < count; ++i) hashes[i] = uint32_t(hashRecord(in[i]));
+    auto grow = [&] {
+        cap *= 4;
+        mask = uint32_t(cap - 1);
+        dedupeTable_.assign(cap, UINT32_MAX);
+        table = dedupeTable_.data();
+        for (uint32_t u = 0; u < uint32_t(uniqueVertices_.size()); ++u) {
+            uint32_t at = uint32_t(hashRecord(uniqueVertices_[u])) & mask;
+            while (table[at] != UINT32_MAX) at = (at + 1) & mask;
+            table[at] = u;
         }
-        size_t at = dedupeHashes_[i];
+    };
+    // Returns false when the records are too few repeats to be worth it.
+    auto probe = [&](size_t i) {
+        const ImmediateVertex& r = in[i];
+        uint32_t at = hashes[i] & mask;
         for (;;) {
-            const uint32_t u = dedupeTable_[at];
+            const uint32_t u = table[at];
             if (u == UINT32_MAX) {
-                dedupeTable_[at] = uint32_t(uniqueVertices_.size());
-                dedupeIndices_[i] = uint32_t(uniqueVertices_.size());
-                uniqueVertices_.push_back(v[i]);
-                break;
+                const uint32_t n = uint32_t(uniqueVertices_.size());
+                if (n == limit) return false;
+                table[at] = n;
+                indices[i] = n;
+                uniqueVertices_.push_back(r);
+                if (2 * size_t(n + 1) > cap) grow();
+                return true;
             }
-            if (std::memcmp(&uniqueVertices_[u], &v[i], sizeof(ImmediateVertex)) == 0) {
-                dedupeIndices_[i] = u;
-                break;
+            if (sameRecord(uniqueVertices_[u], r)) {
+                indices[i] = u;
+                return true;
             }
-            at = (at + 1) & (cap - 1);
+            at = (at + 1) & mask;
         }
+    };
+    constexpr size_t Ahead = 64;
+    size_t i = 0;
+    for (; i + Ahead < count; ++i) {  // with both prefetches, then without them
+        __builtin_prefetch(&table[hashes[i + Ahead] & mask]);
+        const uint32_t u = table[hashes[i + Ahead / 2] & mask];
+        if (u != UINT32_MAX) __builtin_prefetch(&uniqueVertices_[u]);
+        if (!probe(i)) return false;
     }
-    // Worth an indexed draw only when a good share repeats.
-    return uniqueVertices_.size() * 4 <= count * 3;
+    for (; i < count; ++i)
+        if (!probe(i)) return false;
+    return true;
 }
 
 void Context::drawVertices(GLenum mode, const std::vector<ImmediateVertex>& vIn, size_t count,

@@ -90,9 +90,16 @@ class Context {
     ~Context();
 
     /// Binds the render target; the first binding sets viewport and scissor to its size, as a
-    /// first MakeCurrent does. Replaces any earlier target.
+    /// first MakeCurrent does. Replaces any earlier target, after applying its deferred
+    /// clears (its colour may be the caller's memory).
     void bindFramebuffer(Framebuffer&& fb);
-    Framebuffer* framebuffer() { return fb_ ? &*fb_ : nullptr; }
+    /// The render target, with every deferred clear applied: glClear only records the clear
+    /// (a fast clear, applied by the next draw's tiles), so every reader and writer of pixels
+    /// other than a draw goes through here.
+    Framebuffer* framebuffer() {
+        resolveClears();
+        return fb_ ? &*fb_ : nullptr;
+    }
 
     // Errors. @see GL 1.5 §2.5
     /// Records `error` unless an earlier one is still pending (the first error is kept).
@@ -148,10 +155,21 @@ class Context {
     // Immediate mode and current attributes. @see GL 1.5 §2.6, §2.7
     void begin(GLenum mode);
     void end();
-    void vertex(float x, float y, float z, float w);
+    /// glVertex: a copy of the current attributes with this position, appended to the open
+    /// primitive (outside glBegin/glEnd a vertex has no effect: GL 1.5 §2.6.3 leaves it
+    /// undefined). Inline, the rare cases out of line: a mesh sent vertex by vertex makes
+    /// millions of these calls a frame.
+    void vertex(float x, float y, float z, float w) {
+        if (!primitive_) return;
+        if (vertices_.size() + 1 >= immediatePartVertices_ ||
+            vertices_.size() == vertices_.capacity()) [[unlikely]]
+            return vertexAndDrawPart(x, y, z, w);
+        ImmediateVertex& v = vertices_.emplace_back(current_);
+        v.position = {x, y, z, w};
+    }
     void color(float r, float g, float b, float a);
-    void normal(float x, float y, float z);
-    void texCoord(float s, float t, float r, float q);
+    void normal(float x, float y, float z) { current_.normal = {x, y, z}; }
+    void texCoord(float s, float t, float r, float q) { current_.texCoord = {s, t, r, q}; }
     void edgeFlag(bool flag);
     void rect(float x1, float y1, float x2, float y2);
 
@@ -213,8 +231,13 @@ class Context {
     void pushClientAttrib(GLbitfield mask);
     void popClientAttrib();
 
-    void flush() {}
-    void finish() {}
+    /// The image is complete in the target's memory after either (a clear not followed by a
+    /// draw is applied here).
+    void flush() { resolveClears(); }
+    void finish() { resolveClears(); }
+    void resolveClears() {
+        if (fb_) renderer_.resolveClears(*fb_);
+    }
 
     // Queries (queries.cpp). @see GL 1.5 §6.1
     void getBooleanv(GLenum pname, GLboolean* out);
@@ -233,7 +256,7 @@ class Context {
     GLenum matrixModeValue() const { return matrixMode_; }
     const MatrixStack& stack(GLenum mode) const;
     bool insideBeginEnd() const { return primitive_.has_value(); }
-    const vec4& currentColor() const { return color_; }
+    const vec4& currentColor() const { return current_.color; }
     const LightingState& lighting() const { return lighting_; }
     /// The fixed-function state of raster/ that the current GL state gives.
     PipelineState pipelineState() const;
@@ -262,7 +285,7 @@ class Context {
     bool dedupeVertices(const std::vector<ImmediateVertex>& v, size_t count);
     std::vector<ImmediateVertex> uniqueVertices_;
     std::vector<uint32_t> dedupeIndices_, dedupeTable_;
-    std::vector<uint64_t> dedupeHashes_;
+    std::vector<uint32_t> dedupeHashes_;  ///< per record, its first slot in dedupeTable_
     /// Fills `attribs` from the enabled client arrays; false when nothing can be drawn (no
     /// vertex array, unless !requireVertex, or a mapped source buffer). `vertexCount` bounds
     /// the indices the draw may use; buffer-backed arrays lower it to what their store holds.
@@ -281,11 +304,9 @@ class Context {
     Renderer renderer_;
     GLenum error_ = GL_NO_ERROR;
 
-    // Current attributes (GL 1.5 table 6.5).
-    vec4 color_{1, 1, 1, 1};
-    vec3 normal_{0, 0, 1};
-    vec4 texCoord_{0, 0, 0, 1};
-    bool edgeFlag_ = true;
+    // Current attributes (GL 1.5 table 6.5), kept as the record glVertex stores (its position
+    // unused; the edge flag 1 or 0), so that a vertex is a copy of it with the position set.
+    ImmediateVertex current_{{0, 0, 0, 1}, {1, 1, 1, 1}, {0, 0, 1}, 1.0f, {0, 0, 0, 1}};
 
     GLenum matrixMode_ = GL_MODELVIEW;
     MatrixStack modelview_{MaxModelviewStackDepth};
@@ -341,6 +362,8 @@ class Context {
     std::vector<ClientAttribFrame> clientAttribStack_;
 
     std::optional<GLenum> primitive_;  ///< set between glBegin and glEnd
+    /// vertex() when the vertices need more room or make a part to draw.
+    void vertexAndDrawPart(float x, float y, float z, float w);
     std::vector<ImmediateVertex> vertices_;
     size_t immediatePartVertices_ = ImmediateBatchVertices;
 };

@@ -12,22 +12,27 @@
 
 namespace sgl::gl {
 
+/// command() while a display list is compiled: recorded (and executed too in
+/// GL_COMPILE_AND_EXECUTE mode). Out of line, so that the common path of a command
+/// (glVertex, millions of calls a frame) has none of its register saves.
+template <typename F>
+[[gnu::noinline, gnu::cold]] void compileCommand(Context& c, F f) {
+    if (c.executingWhileCompiling()) {
+        c.recordCommand(ListCommand(f));
+        f(c);
+    } else {
+        c.recordCommand(ListCommand(std::move(f)));
+    }
+}
+
 /// A command that display lists compile: executed now outside list compilation; while
 /// compiling, recorded (and executed too in GL_COMPILE_AND_EXECUTE mode). `f(Context&)`.
 template <typename F>
 void command(F f) {
     Context* c = currentContext();
     if (!c) return;
-    if (c->compilingList()) {
-        const bool execute = c->executingWhileCompiling();
-        if (execute) {
-            c->recordCommand(ListCommand(f));
-            f(*c);
-        } else {
-            c->recordCommand(ListCommand(std::move(f)));
-        }
-        return;
-    }
+    if (c->compilingList()) [[unlikely]]
+        return compileCommand(*c, std::move(f));
     f(*c);
 }
 

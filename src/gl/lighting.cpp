@@ -264,8 +264,10 @@ void Context::trackColorMaterial() {
     // current colour (the draw applies per-vertex colours; this keeps the stored state true).
     if (!lighting_.colorMaterial) return;
     const GLenum face = lighting_.colorMaterialFace;
-    if (face != GL_BACK) applyColorMaterial(lighting_.colorMaterialMode, color_, lighting_.front);
-    if (face != GL_FRONT) applyColorMaterial(lighting_.colorMaterialMode, color_, lighting_.back);
+    if (face != GL_BACK)
+        applyColorMaterial(lighting_.colorMaterialMode, current_.color, lighting_.front);
+    if (face != GL_FRONT)
+        applyColorMaterial(lighting_.colorMaterialMode, current_.color, lighting_.back);
 }
 
 void Context::fog(GLenum pname, const float* p, int count) {

@@ -7,7 +7,10 @@
 //   as RGBA8; the other formats and types would need a convert at glFlush/glFinish (where
 //   Mesa copies its own render target into the buffer), and softgl has no such hook, so
 //   creating a context of another format returns NULL and MakeCurrent with another type fails.
-//   The buffer therefore holds the image as rendering happens, not only after glFinish.
+//   The buffer therefore holds the image after every draw, not only after glFinish. A
+//   glClear is deferred (a fast clear): the next draw clears each tile as it rasterizes it,
+//   and glFlush, glFinish, glReadPixels, OSMesaGetDepthBuffer and a MakeCurrent onto another
+//   buffer apply one that no draw followed. (Mesa writes the buffer at glFlush/glFinish only.)
 // - Depth: depthBits 1..16 without stencil give D16, up to 24 (or 1..24 with stencil) D24,
 //   more D32F, 0 none; Mesa gives none below 16 and 24 bits for 32. Stencil and accumulation
 //   bits are accepted but softgl has neither buffer. OSMesaGetDepthBuffer gives Mesa's layout
@@ -409,6 +412,12 @@ void put(T* out, V value) {
     if (out) *out = T(value);
 }
 
+// The current context, flushed as it stops being current (as Mesa's _mesa_make_current
+// does): its deferred clears reach its buffer.
+void flushCurrent() {
+    if (OSMesaContext c = OSMesaGetCurrentContext()) c->gl.flush();
+}
+
 }  // namespace
 
 extern "C" {
@@ -483,7 +492,10 @@ OSMesaContext GLAPIENTRY OSMesaCreateContext(GLenum format, OSMesaContext sharel
 
 void GLAPIENTRY OSMesaDestroyContext(OSMesaContext ctx) {
     if (!ctx) return;
-    if (sgl::gl::currentContext() == &ctx->gl) sgl::gl::setCurrentContext(nullptr);
+    if (sgl::gl::currentContext() == &ctx->gl) {
+        flushCurrent();
+        sgl::gl::setCurrentContext(nullptr);
+    }
     if (currentOsmesa == ctx) currentOsmesa = nullptr;
     delete ctx;
 }
@@ -491,6 +503,7 @@ void GLAPIENTRY OSMesaDestroyContext(OSMesaContext ctx) {
 GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GLenum type, GLsizei width,
                                        GLsizei height) {
     if (!ctx && !buffer) {  // release the current context, as Mesa allows
+        flushCurrent();
         sgl::gl::setCurrentContext(nullptr);
         currentOsmesa = nullptr;
         return GL_TRUE;
@@ -500,6 +513,7 @@ GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext ctx, void* buffer, GLenum t
     if (!ctx || !buffer || type != GL_UNSIGNED_BYTE) return GL_FALSE;
     if (width < 1 || height < 1 || width > sgl::MaxViewportDim || height > sgl::MaxViewportDim)
         return GL_FALSE;
+    if (OSMesaGetCurrentContext() != ctx) flushCurrent();
     if (!bindBuffer(*ctx, buffer, width, height)) return GL_FALSE;
     ctx->type = type;
     sgl::gl::setCurrentContext(&ctx->gl);

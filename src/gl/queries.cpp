@@ -84,13 +84,15 @@ std::optional<Context::StateValue> Context::queryState(GLenum pname) {
             return StateValue::boolean(lighting_.rescaleNormal);
         // Current values (table 6.5).
         case GL_CURRENT_COLOR:
-            return StateValue::color(color_);
+            return StateValue::color(current_.color);
         case GL_CURRENT_NORMAL:
-            return StateValue::of(K::Color, {normal_.x, normal_.y, normal_.z});
+            return StateValue::of(K::Color,
+                                  {current_.normal.x, current_.normal.y, current_.normal.z});
         case GL_CURRENT_TEXTURE_COORDS:
-            return StateValue::of(K::Float, {texCoord_.x, texCoord_.y, texCoord_.z, texCoord_.w});
+            return StateValue::of(K::Float, {current_.texCoord.x, current_.texCoord.y,
+                                             current_.texCoord.z, current_.texCoord.w});
         case GL_EDGE_FLAG:
-            return StateValue::boolean(edgeFlag_);
+            return StateValue::boolean(current_.edgeFlag != 0.0f);
         // Colouring and lighting (tables 6.9-6.11).
         case GL_SHADE_MODEL:
             return StateValue::integer(shadeModel_);

@@ -242,7 +242,8 @@ bool Context::arraysAttribs(VertexAttribs& attribs, uint32_t vertexCount, bool r
 
 ImmediateVertex Context::fetchArrayElement(const VertexAttribs& a, uint32_t i,
                                            RecordedArrays& has) const {
-    ImmediateVertex v{{0, 0, 0, 1}, color_, normal_, edgeFlag_ ? 1.0f : 0.0f, texCoord_};
+    ImmediateVertex v = current_;
+    v.position = {0, 0, 0, 1};
     has = {};
     if (i >= a.vertexCount) return v;
     if (arrays_.vertex.enabled && a.attrib[attrib::Position].data)

@@ -69,13 +69,40 @@ Rect Framebuffer::clearRect(const Rect* scissor) const {
     return Rect{x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
 }
 
-void Framebuffer::clearColor(vec4 rgba, const Rect* scissor, const bool* mask) {
+namespace {
+
+uint32_t packColor(vec4 rgba) {
     const uint8_t c[4] = {floatToUnorm8(rgba.x), floatToUnorm8(rgba.y), floatToUnorm8(rgba.z),
                           floatToUnorm8(rgba.w)};
-    const bool all = !mask || (mask[0] && mask[1] && mask[2] && mask[3]);
-    const Rect r = clearRect(scissor);
     uint32_t packed;
     std::memcpy(&packed, c, 4);
+    return packed;
+}
+
+bool allChannels(const bool* mask) { return !mask || (mask[0] && mask[1] && mask[2] && mask[3]); }
+
+bool contains(const Rect& outer, const Rect& inner) {
+    return inner.width == 0 || inner.height == 0 ||
+           (outer.x <= inner.x && outer.y <= inner.y &&
+            inner.x + inner.width <= outer.x + outer.width &&
+            inner.y + inner.height <= outer.y + outer.height);
+}
+
+Rect overlap(const Rect& a, const Rect& b) {
+    const int x0 = std::max(a.x, b.x), y0 = std::max(a.y, b.y);
+    const int x1 = std::min(a.x + a.width, b.x + b.width);
+    const int y1 = std::min(a.y + a.height, b.y + b.height);
+    return Rect{x0, y0, std::max(0, x1 - x0), std::max(0, y1 - y0)};
+}
+
+}  // namespace
+
+void Framebuffer::fillColor(Rect r, uint32_t packed, const bool* mask) {
+    // `r` by value: the stores below could otherwise alias it, and its fields be read again
+    // per store.
+    const bool all = allChannels(mask);
+    uint8_t c[4];
+    std::memcpy(c, &packed, 4);
     // Eight pixels per copy of a 32-byte pattern where all channels are written (the colour
     // may be caller memory of any alignment, so bytes are copied, not 32-bit words).
     uint8_t pattern[32];
@@ -94,10 +121,7 @@ void Framebuffer::clearColor(vec4 rgba, const Rect* scissor, const bool* mask) {
     }
 }
 
-void Framebuffer::clearDepth(double z, const Rect* scissor) {
-    if (depthFormat_ == DepthFormat::None) return;
-    const uint32_t key = depthToKey(depthFormat_, z);
-    const Rect r = clearRect(scissor);
+void Framebuffer::fillDepth(Rect r, uint32_t key) {
     // Eight keys per 32-byte copy (GCC's -O2 does not vectorise std::fill).
     uint32_t pattern[8];
     std::fill(pattern, pattern + 8, key);
@@ -107,6 +131,63 @@ void Framebuffer::clearDepth(double z, const Rect* scissor) {
         for (; x + 8 <= r.width; x += 8) std::memcpy(row + x, pattern, sizeof pattern);
         for (; x < r.width; ++x) row[x] = key;
     }
+}
+
+void Framebuffer::clearColor(vec4 rgba, const Rect* scissor, const bool* mask) {
+    if (pendingColor_.on) {  // the earlier clear first, as it was asked for first
+        fillColor(pendingColor_.rect, pendingColor_.packed,
+                  pendingColor_.all ? nullptr : pendingColor_.mask);
+        pendingColor_.on = false;
+    }
+    fillColor(clearRect(scissor), packColor(rgba), mask);
+}
+
+void Framebuffer::clearDepth(double z, const Rect* scissor) {
+    if (depthFormat_ == DepthFormat::None) return;
+    if (pendingDepth_.on) {
+        fillDepth(pendingDepth_.rect, pendingDepth_.key);
+        pendingDepth_.on = false;
+    }
+    fillDepth(clearRect(scissor), depthToKey(depthFormat_, z));
+}
+
+void Framebuffer::deferClearColor(vec4 rgba, const Rect* scissor, const bool* mask) {
+    const Rect r = clearRect(scissor);
+    const bool all = allChannels(mask);
+    // A clear that leaves no pixel of the earlier one showing replaces it; otherwise the
+    // earlier one is done now, so that the two apply in order.
+    if (pendingColor_.on && !(all && contains(r, pendingColor_.rect))) {
+        fillColor(pendingColor_.rect, pendingColor_.packed,
+                  pendingColor_.all ? nullptr : pendingColor_.mask);
+    }
+    pendingColor_.on = r.width > 0 && r.height > 0;
+    pendingColor_.rect = r;
+    pendingColor_.packed = packColor(rgba);
+    pendingColor_.all = all;
+    for (int k = 0; k < 4; ++k) pendingColor_.mask[k] = all || mask[k];
+}
+
+void Framebuffer::deferClearDepth(double z, const Rect* scissor) {
+    if (depthFormat_ == DepthFormat::None) return;
+    const Rect r = clearRect(scissor);
+    if (pendingDepth_.on && !contains(r, pendingDepth_.rect))
+        fillDepth(pendingDepth_.rect, pendingDepth_.key);
+    pendingDepth_.on = r.width > 0 && r.height > 0;
+    pendingDepth_.rect = r;
+    pendingDepth_.key = depthToKey(depthFormat_, z);
+}
+
+void Framebuffer::applyPendingClears(const Rect& area) {
+    if (pendingColor_.on)
+        fillColor(overlap(area, pendingColor_.rect), pendingColor_.packed,
+                  pendingColor_.all ? nullptr : pendingColor_.mask);
+    if (pendingDepth_.on) fillDepth(overlap(area, pendingDepth_.rect), pendingDepth_.key);
+}
+
+void Framebuffer::resolveClears() {
+    if (!clearPending()) return;
+    applyPendingClears(Rect{0, 0, width_, height_});
+    pendingClearsApplied();
 }
 
 Image Framebuffer::readColor() const {

@@ -49,10 +49,29 @@ public:
     /// Window depth at (x, y) in [0, 1]; 0 without a depth buffer.
     double depth(int x, int y) const;
 
-    /// glClear of the colour buffer: within `scissor` if given, per-channel `mask`.
+    /// glClear of the colour buffer: within `scissor` if given, per-channel `mask`. Done now
+    /// (after any deferred colour clear, which it follows).
     void clearColor(vec4 rgba, const Rect* scissor = nullptr, const bool* mask = nullptr);
-    /// glClear of the depth buffer with window depth `z` in [0, 1].
+    /// glClear of the depth buffer with window depth `z` in [0, 1]. Done now, likewise.
     void clearDepth(double z, const Rect* scissor = nullptr);
+
+    /// Fast clears (issue #5): the clears above, recorded instead of done. Renderer::draw
+    /// applies them tile by tile, on its threads, just before each tile is rasterized (so the
+    /// tile is cleared while in cache, and the separate pass over the buffer goes), and
+    /// Renderer::resolveClears without a draw. Until then the pixels read through color(),
+    /// colorRow(), depthKeys() and readColor() are the old ones: call resolveClears() (or
+    /// the renderer's) before reading them. A second deferred clear of a buffer replaces the
+    /// first when it covers it with every channel, or else applies the first now.
+    void deferClearColor(vec4 rgba, const Rect* scissor = nullptr, const bool* mask = nullptr);
+    void deferClearDepth(double z, const Rect* scissor = nullptr);
+    bool clearPending() const { return pendingColor_.on || pendingDepth_.on; }
+    /// The deferred clears' pixels within `area` (window pixels), only; they stay deferred.
+    /// Writes only pixels, so threads may apply disjoint areas at once.
+    void applyPendingClears(const Rect& area);
+    /// Ends the deferred clears, once every pixel has been applied (applyPendingClears).
+    void pendingClearsApplied() { pendingColor_.on = pendingDepth_.on = false; }
+    /// Applies the deferred clears now, on this thread.
+    void resolveClears();
 
     /// The colour buffer as an image, top row first.
     Image readColor() const;
@@ -61,6 +80,23 @@ private:
     Framebuffer() = default;
     /// The clear rectangle: the whole buffer intersected with `scissor`.
     Rect clearRect(const Rect* scissor) const;
+    /// The colour or depth clear of `r` (within the buffer) with value `packed` (RGBA8 bytes)
+    /// or `key`, only the channels in `mask` (null: all).
+    void fillColor(Rect r, uint32_t packed, const bool* mask);
+    void fillDepth(Rect r, uint32_t key);
+
+    struct PendingColor {
+        bool on = false;
+        Rect rect;  ///< within the buffer
+        uint32_t packed = 0;
+        bool all = true;  ///< every channel written (else `mask`)
+        bool mask[4] = {true, true, true, true};
+    };
+    struct PendingDepth {
+        bool on = false;
+        Rect rect;
+        uint32_t key = 0;
+    };
 
     int width_ = 0, height_ = 0;
     DepthFormat depthFormat_ = DepthFormat::None;
@@ -70,6 +106,8 @@ private:
     bool yUp_ = true;
     AlignedVector<uint32_t> depth_;
     AlignedVector<uint8_t> stencil_;  ///< D24S8 only
+    PendingColor pendingColor_;
+    PendingDepth pendingDepth_;
 };
 
 /// float colour in [0, 1] to unorm8, rounding to nearest (GL 4.6 §2.3.5.1: round(c * 255)),

@@ -80,6 +80,27 @@ struct Renderer::Batch {
 Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
                                  const Program& program, const VertexAttribs& attribs,
                                  const DrawCall& call) {
+    Result<DrawStats> r = drawPrimitives(fb, state, program, attribs, call);
+    // A draw that rasterized applied them with its first batch's tiles; one that returned
+    // before (nothing to draw, or an Error) applies them here.
+    resolveClears(fb);
+    return r;
+}
+
+void Renderer::resolveClears(Framebuffer& fb) {
+    if (!fb.clearPending()) return;
+    ThreadPool& pool = pool_ ? *pool_ : ThreadPool::shared();
+    const uint32_t bands = uint32_t((fb.height() + TileSize - 1) / TileSize);
+    pool.parallelFor(bands, [&](uint32_t i) {
+        const int y = int(i) * TileSize;
+        fb.applyPendingClears(Rect{0, y, fb.width(), std::min(TileSize, fb.height() - y)});
+    });
+    fb.pendingClearsApplied();
+}
+
+Result<DrawStats> Renderer::drawPrimitives(Framebuffer& fb, const PipelineState& state,
+                                           const Program& program, const VertexAttribs& attribs,
+                                           const DrawCall& call) {
     DrawStats stats;
     const VaryingLayout layout = program.layout();
     if (layout.count < 0 || layout.count > MaxVaryings)
@@ -330,8 +351,8 @@ bool Renderer::emitUnclippedFill(const float* const (&v)[3], const PostVertex* c
     const WindowVertex* const tw[3] = {post[0], post[1], post[2]};
     TriangleSetup& t = k.triangles.next();
     bool triCcw;
-    if (!setupTriangle(tw, v, provoking, b.clip, t, triCcw, SetupFor::Raster,
-                       /*inGuardBand=*/true))
+    if (!setupTriangleInline(tw, v, provoking, b.clip, t, triCcw, SetupFor::Raster,
+                             /*inGuardBand=*/true))
         return true;
     t.frontFacing = front;
     k.triangles.push();
@@ -576,16 +597,23 @@ void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool read
     const uint32_t tiles = uint32_t(tilesX) * uint32_t(layout.tilesY());
     std::atomic<uint64_t> fragments{0}, hiddenInTile{0};
     ThreadPool& pool = pool_ ? *pool_ : ThreadPool::shared();
+    Framebuffer& fb = *b.frag.framebuffer;
+    const bool clearFirst = fb.clearPending();
     pool.parallelFor(tiles, [&](uint32_t t) {
         const int tx = int(t % uint32_t(tilesX)), ty = int(t / uint32_t(tilesX));
         const PixelRect rect = layout.tileRect(tx, ty);
         bool any = false;
         for (uint32_t ci = 0; ci < n && !any; ++ci) any = !chunks_[ci]->binner.tile(tx, ty).empty();
-        if (!any) return;
         // The tile's colour and depth lines are requested at once, so their cache misses
         // overlap instead of stalling the first primitive that touches each (a 64-pixel row of
         // a 1920-pixel buffer is four lines of colour and four of depth, 7.5 KiB apart).
-        prefetchTile(*b.frag.framebuffer, rect);
+        if (any) prefetchTile(fb, rect);
+        // A deferred clear: the tile's pixels are written here, on this thread, and stay in
+        // cache for its primitives.
+        if (clearFirst)
+            fb.applyPendingClears(
+                Rect{rect.x0, rect.y0, rect.x1 - rect.x0 + 1, rect.y1 - rect.y0 + 1});
+        if (!any) return;
         uint64_t written = 0;
         // Coarse depth rejection (issue #5): the tile's keys were all at most `bound` when its
         // last visit in this draw ended, and only this visit writes them since. On a closed
@@ -642,6 +670,7 @@ void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool read
         fragments.fetch_add(written, std::memory_order_relaxed);
         if (hidden) hiddenInTile.fetch_add(hidden, std::memory_order_relaxed);
     });
+    if (clearFirst) fb.pendingClearsApplied();
     stats.fragments += fragments.load();
     stats.hiddenInTile += hiddenInTile.load();
     for (uint32_t ci = 0; ci < n; ++ci) {

@@ -46,19 +46,28 @@ struct DrawStats {
 
 class Renderer {
 public:
-    /// Draws into `fb`. Bad arguments (null indices, a program with too many varyings) give an
-    /// Error and draw nothing; primitives with out-of-range indices or without a finite
-    /// gl_Position are dropped and counted, and a program that never writes gl_Position
-    /// gives an Error after the rest of the draw is done.
-    Result<DrawStats> draw(Framebuffer& fb, const PipelineState& state, const Program& program,
-                           const VertexAttribs& attribs, const DrawCall& call);
+  /// Draws into `fb`. Bad arguments (null indices, a program with too many varyings) give an
+  /// Error and draw nothing; primitives with out-of-range indices or without a finite
+  /// gl_Position are dropped and counted, and a program that never writes gl_Position
+  /// gives an Error after the rest of the draw is done. Clears deferred on `fb`
+  /// (Framebuffer::deferClearColor) are applied first, tile by tile as the tiles are
+  /// rasterized, and none is left when draw returns, whatever it returns.
+  Result<DrawStats> draw(Framebuffer& fb, const PipelineState& state, const Program& program,
+                         const VertexAttribs& attribs, const DrawCall& call);
 
-    /// The threads that rasterize tiles: `pool`, or ThreadPool::shared() when null (the
-    /// default). Images are identical for every pool size.
-    void setThreadPool(ThreadPool* pool) { pool_ = pool; }
+  /// Applies the clears deferred on `fb`, in bands of tiles on the pool's threads: softgl's
+  /// glFinish for a frame that was cleared and not drawn into.
+  void resolveClears(Framebuffer& fb);
+
+  /// The threads that rasterize tiles: `pool`, or ThreadPool::shared() when null (the
+  /// default). Images are identical for every pool size.
+  void setThreadPool(ThreadPool* pool) { pool_ = pool; }
 
 private:
     struct Batch;
+    Result<DrawStats> drawPrimitives(Framebuffer& fb, const PipelineState& state,
+                                     const Program& program, const VertexAttribs& attribs,
+                                     const DrawCall& call);
     /// Set-up records written where they will stay: next() is the slot past the last (its
     /// contents are whatever it held), push() keeps what was written there. The front end sets
     /// a triangle up in place this way, where building it aside and appending it copied 152
@@ -138,7 +147,9 @@ private:
     void binChunk(Chunk& k);
     /// Rasterizes chunks [0, n) tile by tile on the pool, then sums their statistics. With
     /// `readBounds` a triangle behind its tile's depth bound is skipped there; with
-    /// `writeBounds` each visited tile's bound is updated for the draw's next batch.
+    /// `writeBounds` each visited tile's bound is updated for the draw's next batch. Clears
+    /// deferred on the framebuffer are applied to each tile before its primitives (every
+    /// tile, with primitives or not), and are then over.
     void rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool readBounds, bool writeBounds);
 
     ThreadPool* pool_ = nullptr;

@@ -287,11 +287,49 @@ TEST_F(GlApi, PushPopRestoresPerStack) {
 TEST_F(GlApi, ClearWritesTheCallersBuffer) {
     glClearColor(1.0f, 0.5f, 0.0f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    // A fast clear: it reaches the buffer at the next draw or, as here, at glFinish.
+    glFinish();
     EXPECT_EQ(pixels_[0], 255);
     EXPECT_EQ(pixels_[1], 128);
     EXPECT_EQ(pixels_[2], 0);
     EXPECT_EQ(pixels_[3], 255);
     EXPECT_EQ(pixels_[W * H * 4 - 3], 128);
+}
+
+// glClear is deferred (a fast clear); whatever reads or writes pixels next sees it applied:
+// glReadPixels, the next draw (which clears each tile before its primitives), or the context
+// being released.
+TEST_F(GlApi, DeferredClearIsAppliedBeforeAnyReadOrDraw) {
+    glClearColor(0.0f, 1.0f, 0.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    GLubyte px[4] = {0, 0, 0, 0};
+    glReadPixels(W - 1, H - 1, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    EXPECT_EQ(std::vector<int>(px, px + 4), (std::vector<int>{0, 255, 0, 255}));
+    EXPECT_EQ(pixels_[1], 255);  // glReadPixels applied it to the whole buffer
+
+    // A draw: a red point at pixel (0, 0) on a blue clear; every other pixel is blue.
+    glClearColor(0.0f, 0.0f, 1.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glMatrixMode(GL_PROJECTION);
+    glLoadIdentity();
+    glOrtho(0, W, 0, H, -1, 1);
+    glColor3f(1, 0, 0);
+    glBegin(GL_POINTS);
+    glVertex2f(0.5f, 0.5f);
+    glEnd();
+    EXPECT_EQ(pixels_[0], 255);
+    EXPECT_EQ(pixels_[2], 0);
+    for (size_t i = 4; i < pixels_.size(); i += 4) {
+        ASSERT_EQ(pixels_[i], 0) << i / 4;
+        ASSERT_EQ(pixels_[i + 2], 255) << i / 4;
+    }
+
+    // Released with a clear pending: it reaches the buffer (Mesa flushes there too).
+    glClearColor(1.0f, 1.0f, 1.0f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT);
+    ASSERT_TRUE(OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0));
+    for (unsigned char b : pixels_) ASSERT_EQ(b, 255);
+    ASSERT_TRUE(OSMesaMakeCurrent(ctx_, pixels_.data(), GL_UNSIGNED_BYTE, W, H));
 }
 
 TEST_F(GlApi, FlatPolygonTakesFirstVertexColourAndTrianglesTheLast) {

@@ -371,6 +371,7 @@ TEST_F(GlTest, DeletingBoundBuffersResetsBindingsAndDrawsNothing) {
     glArrayElement(1);
     glArrayElement(2);
     glEnd();
+    glFinish();  // the image is complete in the buffer (the clear above was deferred)
     for (size_t i = 0; i < ctx().pixels().size(); ++i) ASSERT_EQ(ctx().pixels()[i], 0) << i;
     EXPECT_EQ(errorName(glGetError()), errorName(GL_NO_ERROR));
 }
@@ -646,32 +647,40 @@ void setupLitScene() {
 
 TEST_F(GlTest, ImmediateModeOverDistinctVerticesMatchesDrawArrays) {
     init(96, 80);
-    const std::vector<Corner> corners = gridCorners();
-    for (GLenum mode : {GLenum(GL_TRIANGLES), GLenum(GL_LINES)}) {
-        setupLitScene();
-        glBegin(mode);
-        for (const Corner& c : corners) {
-            glColor4fv(c.color);
-            glNormal3fv(c.normal);
-            glVertex3fv(c.pos);
+    // Every corner repeated (289 distinct of 1536); 3 in 5 made distinct by their alpha
+    // (~1000: the dedupe table, sized for count / 6 distinct, grows); all distinct (more than
+    // the 3/4 that is worth an indexed draw: the scan stops and the draw is not indexed).
+    for (int variant = 0; variant < 3; ++variant) {
+        std::vector<Corner> corners = gridCorners();
+        for (size_t k = 0; k < corners.size(); ++k)
+            if ((variant == 1 && k % 5 < 3) || variant == 2)
+                corners[k].color[3] = 1.0f - float(k) * 1e-4f;
+        for (GLenum mode : {GLenum(GL_TRIANGLES), GLenum(GL_LINES)}) {
+            setupLitScene();
+            glBegin(mode);
+            for (const Corner& c : corners) {
+                glColor4fv(c.color);
+                glNormal3fv(c.normal);
+                glVertex3fv(c.pos);
+            }
+            glEnd();
+            const std::vector<unsigned char> immediate = ctx().pixels();
+            setupLitScene();
+            glEnableClientState(GL_VERTEX_ARRAY);
+            glEnableClientState(GL_NORMAL_ARRAY);
+            glEnableClientState(GL_COLOR_ARRAY);
+            glVertexPointer(3, GL_FLOAT, sizeof(Corner), corners[0].pos);
+            glNormalPointer(GL_FLOAT, sizeof(Corner), corners[0].normal);
+            glColorPointer(4, GL_FLOAT, sizeof(Corner), corners[0].color);
+            glDrawArrays(mode, 0, GLsizei(corners.size()));
+            glDisableClientState(GL_VERTEX_ARRAY);
+            glDisableClientState(GL_NORMAL_ARRAY);
+            glDisableClientState(GL_COLOR_ARRAY);
+            EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+            size_t lit = 0;
+            for (size_t i = 0; i < immediate.size(); i += 4) lit += immediate[i + 2] != 51 ? 1 : 0;
+            EXPECT_GT(lit, 500u) << "mode " << mode << ": the grid is drawn";
+            EXPECT_TRUE(immediate == ctx().pixels()) << "mode " << mode << ", variant " << variant;
         }
-        glEnd();
-        const std::vector<unsigned char> immediate = ctx().pixels();
-        setupLitScene();
-        glEnableClientState(GL_VERTEX_ARRAY);
-        glEnableClientState(GL_NORMAL_ARRAY);
-        glEnableClientState(GL_COLOR_ARRAY);
-        glVertexPointer(3, GL_FLOAT, sizeof(Corner), corners[0].pos);
-        glNormalPointer(GL_FLOAT, sizeof(Corner), corners[0].normal);
-        glColorPointer(4, GL_FLOAT, sizeof(Corner), corners[0].color);
-        glDrawArrays(mode, 0, GLsizei(corners.size()));
-        glDisableClientState(GL_VERTEX_ARRAY);
-        glDisableClientState(GL_NORMAL_ARRAY);
-        glDisableClientState(GL_COLOR_ARRAY);
-        EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
-        size_t lit = 0;
-        for (size_t i = 0; i < immediate.size(); i += 4) lit += immediate[i + 2] != 51 ? 1 : 0;
-        EXPECT_GT(lit, 500u) << "mode " << mode << ": the grid is drawn";
-        EXPECT_TRUE(immediate == ctx().pixels()) << "mode " << mode;
     }
 }

@@ -238,6 +238,7 @@ TEST(OSMesaGetDepthBuffer, TwentyFourBitsIsLive) {
     ASSERT_EQ(OSMesaGetDepthBuffer(b.ctx, &w, &h, &bpv, &p), GL_TRUE);
     glClearDepth(0.5);
     glClear(GL_DEPTH_BUFFER_BIT);
+    glFinish();  // the clear is deferred until then (or the next draw)
     EXPECT_EQ(static_cast<const uint32_t*>(p)[5], 8388608u);  // round(0.5 (2^24 - 1))
 }
 

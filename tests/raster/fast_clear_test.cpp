@@ -1,0 +1,251 @@
+// SPDX-License-Identifier: MIT
+// Fast clears (issue #5): a clear deferred on the framebuffer (Framebuffer::deferClearColor,
+// deferClearDepth) and applied by the next draw, tile by tile, gives the colour and depth
+// buffers of the same clear done at once, for every thread count; it stays deferred until a
+// draw or resolveClears applies it; and a draw applies it whatever it returns.
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <random>
+
+#include "raster/pipeline.h"
+#include "reference_raster.h"
+
+namespace sgl {
+namespace {
+
+constexpr int W = 333, H = 257;  // not a multiple of the tile size
+
+struct Buffers {
+    std::vector<uint8_t> color;
+    std::vector<uint32_t> depth;
+    bool operator==(const Buffers&) const = default;
+};
+
+Buffers read(const Framebuffer& fb) {
+    Buffers b;
+    for (int y = 0; y < fb.height(); ++y)
+        for (int x = 0; x < fb.width(); ++x) {
+            const uint8_t* p = fb.color(x, y);
+            b.color.insert(b.color.end(), p, p + 4);
+            b.depth.push_back(fb.depthKey(x, y));
+        }
+    return b;
+}
+
+// A framebuffer with distinct content in every pixel, so that a clear applied to the wrong
+// pixels, or not at all, shows.
+Framebuffer noisyBuffer() {
+    Framebuffer fb = std::move(Framebuffer::create(W, H, DepthFormat::D24S8).value());
+    std::mt19937 rng(5);
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            for (int k = 0; k < 4; ++k) fb.color(x, y)[k] = uint8_t(rng());
+            fb.depthKeys()[size_t(y) * W + size_t(x)] = rng() & 0xffffffu;
+        }
+    return fb;
+}
+
+// How a scene clears: the same calls, given either Framebuffer::clear* (now) or defer*.
+struct Clears {
+    std::function<void(Framebuffer&, vec4, const Rect*, const bool*)> color;
+    std::function<void(Framebuffer&, double, const Rect*)> depth;
+};
+const Clears Now{
+    [](Framebuffer& fb, vec4 c, const Rect* s, const bool* m) { fb.clearColor(c, s, m); },
+    [](Framebuffer& fb, double z, const Rect* s) { fb.clearDepth(z, s); }};
+const Clears Deferred{
+    [](Framebuffer& fb, vec4 c, const Rect* s, const bool* m) { fb.deferClearColor(c, s, m); },
+    [](Framebuffer& fb, double z, const Rect* s) { fb.deferClearDepth(z, s); }};
+
+// Depth-tested triangles over the whole buffer: `count` of them, so that more than one batch
+// (8192 primitives) runs when count is large; a scissor test when `scissor`, so that tiles
+// outside it get no primitive at all.
+void drawScene(Renderer& r, Framebuffer& fb, int count, bool scissor, unsigned seed) {
+    PipelineState st = harness::fullViewport(fb);
+    st.depthTest = true;
+    st.scissorTest = scissor;
+    st.scissor = {70, 40, 150, 90};
+    harness::ClipSpaceProgram prog;
+    prog.varyingCount = 4;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> u(-1.1f, 1.1f), c(0.0f, 1.0f), d(-0.3f, 0.3f);
+    std::vector<vec4> pos, col;
+    for (int i = 0; i < count; ++i) {
+        const vec4 p(u(rng), u(rng), u(rng) * 0.9f, 1.0f);
+        for (int k = 0; k < 3; ++k) {
+            pos.push_back(vec4(p.x + d(rng), p.y + d(rng), p.z + 0.1f * d(rng), 1.0f));
+            col.push_back(vec4(c(rng), c(rng), c(rng), 1.0f));
+        }
+    }
+    DrawCall dc;
+    dc.count = uint32_t(pos.size());
+    ASSERT_TRUE(r.draw(fb, st, prog, harness::makeAttribs(pos, &col), dc).ok());
+}
+
+// One scene: a sequence of clears (through `how`), then a draw. Returns the buffers.
+using Scene = std::function<void(Renderer&, Framebuffer&, const Clears&)>;
+Buffers run(const Scene& scene, const Clears& how, int threads) {
+    ThreadPool pool(threads);
+    Renderer r;
+    r.setThreadPool(&pool);
+    Framebuffer fb = noisyBuffer();
+    scene(r, fb, how);
+    EXPECT_FALSE(fb.clearPending());
+    return read(fb);
+}
+
+TEST(FastClear, DeferredClearsGiveThePixelsOfClearsDoneAtOnce) {
+    const Rect band{-20, 30, 200, 100};  // partly outside the buffer
+    const Rect inner{100, 60, 40, 40};
+    const bool redAlpha[4] = {true, false, false, true};
+    const std::vector<std::pair<const char*, Scene>> scenes = {
+        {"colour and depth, then a draw",
+         [](Renderer& r, Framebuffer& fb, const Clears& c) {
+             c.color(fb, vec4(0.2f, 0.4f, 0.6f, 1.0f), nullptr, nullptr);
+             c.depth(fb, 1.0, nullptr);
+             drawScene(r, fb, 500, false, 1);
+         }},
+        {"a scissored draw (tiles without primitives)",
+         [](Renderer& r, Framebuffer& fb, const Clears& c) {
+             c.color(fb, vec4(1.0f, 0.0f, 0.5f, 0.25f), nullptr, nullptr);
+             c.depth(fb, 0.75, nullptr);
+             drawScene(r, fb, 300, true, 2);
+         }},
+        {"a draw of several batches",
+         [](Renderer& r, Framebuffer& fb, const Clears& c) {
+             c.color(fb, vec4(0.0f, 1.0f, 0.0f, 1.0f), nullptr, nullptr);
+             c.depth(fb, 1.0, nullptr);
+             drawScene(r, fb, 20000, false, 3);
+         }},
+        {"scissored and masked clears",
+         [&](Renderer& r, Framebuffer& fb, const Clears& c) {
+             c.color(fb, vec4(0.9f, 0.8f, 0.7f, 0.6f), &band, redAlpha);
+             c.depth(fb, 0.25, &band);
+             drawScene(r, fb, 400, false, 4);
+         }},
+        {"colour only, then depth only",
+         [](Renderer& r, Framebuffer& fb, const Clears& c) {
+             c.color(fb, vec4(0.5f), nullptr, nullptr);
+             drawScene(r, fb, 200, false, 5);
+             c.depth(fb, 1.0, nullptr);
+             drawScene(r, fb, 200, false, 6);
+         }},
+        {"a clear that covers an earlier one replaces it",
+         [](Renderer& r, Framebuffer& fb, const Clears& c) {
+             c.color(fb, vec4(1.0f, 0.0f, 0.0f, 1.0f), nullptr, nullptr);
+             c.depth(fb, 0.5, nullptr);
+             c.color(fb, vec4(0.0f, 0.0f, 1.0f, 1.0f), nullptr, nullptr);
+             c.depth(fb, 1.0, nullptr);
+             drawScene(r, fb, 300, false, 7);
+         }},
+        {"a clear inside an earlier one, masked or not",
+         [&](Renderer& r, Framebuffer& fb, const Clears& c) {
+             c.color(fb, vec4(1.0f, 0.0f, 0.0f, 1.0f), nullptr, nullptr);
+             c.depth(fb, 1.0, nullptr);
+             c.color(fb, vec4(0.0f, 1.0f, 1.0f, 0.0f), &inner, nullptr);
+             c.depth(fb, 0.0, &inner);
+             c.color(fb, vec4(0.3f), &band, redAlpha);
+             drawScene(r, fb, 300, false, 8);
+         }},
+        {"a clear done now after a deferred one",
+         [&](Renderer& r, Framebuffer& fb, const Clears& c) {
+             c.color(fb, vec4(1.0f, 1.0f, 0.0f, 1.0f), nullptr, nullptr);
+             c.depth(fb, 1.0, nullptr);
+             fb.clearColor(vec4(0.0f, 0.0f, 0.0f, 1.0f), &inner);
+             fb.clearDepth(0.1, &inner);
+             drawScene(r, fb, 300, false, 9);
+         }},
+    };
+    for (const auto& [name, scene] : scenes) {
+        const Buffers now = run(scene, Now, 1);
+        for (int threads : {1, 2, 8}) {
+            const Buffers deferred = run(scene, Deferred, threads);
+            EXPECT_EQ(deferred.color, now.color) << name << ", " << threads << " threads";
+            EXPECT_EQ(deferred.depth, now.depth) << name << ", " << threads << " threads";
+        }
+    }
+}
+
+TEST(FastClear, StaysDeferredUntilADrawOrResolve) {
+    Framebuffer fb = noisyBuffer();
+    const Buffers before = read(fb);
+    fb.deferClearColor(vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    fb.deferClearDepth(1.0);
+    EXPECT_TRUE(fb.clearPending());
+    EXPECT_EQ(read(fb), before);  // nothing written yet
+    Renderer r;
+    r.resolveClears(fb);
+    EXPECT_FALSE(fb.clearPending());
+    Framebuffer expected = noisyBuffer();
+    expected.clearColor(vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    expected.clearDepth(1.0);
+    EXPECT_EQ(read(fb), read(expected));
+    // On this thread, likewise.
+    Framebuffer other = noisyBuffer();
+    other.deferClearColor(vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    other.deferClearDepth(1.0);
+    other.resolveClears();
+    EXPECT_FALSE(other.clearPending());
+    EXPECT_EQ(read(other), read(expected));
+}
+
+TEST(FastClear, EveryDrawAppliesThemWhateverItReturns) {
+    Framebuffer expected = noisyBuffer();
+    expected.clearColor(vec4(0.25f, 0.5f, 0.75f, 1.0f));
+    expected.clearDepth(0.5);
+    const Buffers want = read(expected);
+    harness::ClipSpaceProgram prog;
+    const std::vector<vec4> pos = {vec4(5, 5, 0, 1), vec4(6, 5, 0, 1), vec4(5, 6, 0, 1)};
+    struct Case {
+        const char* name;
+        std::function<Result<DrawStats>(Renderer&, Framebuffer&)> draw;
+        bool ok;
+    };
+    const std::vector<Case> cases = {
+        {"no vertices",
+         [&](Renderer& r, Framebuffer& fb) {
+             DrawCall dc;
+             dc.count = 0;
+             return r.draw(fb, harness::fullViewport(fb), prog, harness::makeAttribs(pos), dc);
+         },
+         true},
+        {"everything outside the view",
+         [&](Renderer& r, Framebuffer& fb) {
+             DrawCall dc;
+             dc.count = 3;
+             return r.draw(fb, harness::fullViewport(fb), prog, harness::makeAttribs(pos), dc);
+         },
+         true},
+        {"an empty scissor",
+         [&](Renderer& r, Framebuffer& fb) {
+             PipelineState st = harness::fullViewport(fb);
+             st.scissorTest = true;
+             st.scissor = {10, 10, 0, 0};
+             DrawCall dc;
+             dc.count = 3;
+             return r.draw(fb, st, prog, harness::makeAttribs(pos), dc);
+         },
+         true},
+        {"an indexed draw without indices (an Error)",
+         [&](Renderer& r, Framebuffer& fb) {
+             DrawCall dc;
+             dc.count = 3;
+             dc.indexType = IndexType::UInt16;
+             return r.draw(fb, harness::fullViewport(fb), prog, harness::makeAttribs(pos), dc);
+         },
+         false},
+    };
+    for (const Case& c : cases) {
+        Framebuffer fb = noisyBuffer();
+        fb.deferClearColor(vec4(0.25f, 0.5f, 0.75f, 1.0f));
+        fb.deferClearDepth(0.5);
+        Renderer r;
+        EXPECT_EQ(c.draw(r, fb).ok(), c.ok) << c.name;
+        EXPECT_FALSE(fb.clearPending()) << c.name;
+        EXPECT_TRUE(read(fb) == want) << c.name;
+    }
+}
+
+}  // namespace
+}  // namespace sgl
