@@ -767,52 +767,46 @@ bool Context::dedupeVertices(const std::vector<ImmediateVertex>& v, size_t count
     uint32_t* const hashes = dedupeHashes_.data();
     uint32_t* table = dedupeTable_.data();
     uint32_t* const indices = dedupeIndices_.data();
-    uint32_t mask = uint32_t(cap - 1);
+    uint32_t mask = uint32_t(cap - 1);  // a local, whose address no store may alias
     for (size_t i = 0; i < count; ++i) hashes[i] = uint32_t(hashRecord(in[i]));
-    auto grow = [&] {
-        cap *= 4;
-        mask = uint32_t(cap - 1);
-        dedupeTable_.assign(cap, UINT32_MAX);
-        table = dedupeTable_.data();
-        for (uint32_t u = 0; u < uint32_t(uniqueVertices_.size()); ++u) {
-            uint32_t at = uint32_t(hashRecord(uniqueVertices_[u])) & mask;
-            while (table[at] != UINT32_MAX) at = (at + 1) & mask;
-            table[at] = u;
-        }
-    };
-    // Returns false when the records are too few repeats to be worth it.
-    auto probe = [&](size_t i) {
-        const ImmediateVertex& r = in[i];
-        uint32_t at = hashes[i] & mask;
-        for (;;) {
-            const uint32_t u = table[at];
-            if (u == UINT32_MAX) {
-                const uint32_t n = uint32_t(uniqueVertices_.size());
-                if (n == limit) return false;
-                table[at] = n;
-                indices[i] = n;
-                uniqueVertices_.push_back(r);
-                if (2 * size_t(n + 1) > cap) grow();
-                return true;
-            }
-            if (sameRecord(uniqueVertices_[u], r)) {
-                indices[i] = u;
-                return true;
-            }
-            at = (at + 1) & mask;
-        }
-    };
     constexpr size_t Ahead = 64;
-    size_t i = 0;
-    for (; i + Ahead < count; ++i) {  // with both prefetches, then without them
-        __builtin_prefetch(&table[hashes[i + Ahead] & mask]);
-        const uint32_t u = table[hashes[i + Ahead / 2] & mask];
-        if (u != UINT32_MAX) __builtin_prefetch(&uniqueVertices_[u]);
-        if (!probe(i)) return false;
+    uint32_t distinct = 0;  // uniqueVertices_.size()
+    for (size_t i = 0; i < count; ++i) {
+        if (i + Ahead < count) {
+            __builtin_prefetch(&table[hashes[i + Ahead] & mask]);
+            const uint32_t u = table[hashes[i + Ahead / 2] & mask];
+            if (u != UINT32_MAX) __builtin_prefetch(&uniqueVertices_[u]);
+        }
+        const ImmediateVertex& r = in[i];
+        uint32_t at = hashes[i] & mask, u;
+        while ((u = table[at]) != UINT32_MAX && !sameRecord(uniqueVertices_[u], r))
+            at = (at + 1) & mask;
+        if (u == UINT32_MAX) {  // a new record
+            if (distinct == limit) return false;
+            table[at] = u = distinct++;
+            uniqueVertices_.push_back(r);
+            if (2 * size_t(distinct) > cap) {
+                cap = growDedupeTable(cap);
+                table = dedupeTable_.data();
+                mask = uint32_t(cap - 1);
+            }
+        }
+        indices[i] = u;
     }
-    for (; i < count; ++i)
-        if (!probe(i)) return false;
     return true;
+}
+
+size_t Context::growDedupeTable(size_t cap) {
+    cap *= 4;
+    const uint32_t mask = uint32_t(cap - 1);
+    dedupeTable_.assign(cap, UINT32_MAX);
+    uint32_t* const table = dedupeTable_.data();
+    for (uint32_t u = 0; u < uint32_t(uniqueVertices_.size()); ++u) {
+        uint32_t at = uint32_t(hashRecord(uniqueVertices_[u])) & mask;
+        while (table[at] != UINT32_MAX) at = (at + 1) & mask;
+        table[at] = u;
+    }
+    return cap;
 }
 
 void Context::drawVertices(GLenum mode, const std::vector<ImmediateVertex>& vIn, size_t count,
