@@ -749,11 +749,9 @@ bool Context::dedupeVertices(const std::vector<ImmediateVertex>& v, size_t count
     // Worth an indexed draw only when a good share repeats: at most 3/4 of the records
     // distinct. The scan stops as soon as more are (a stream with no repeats costs half).
     const size_t limit = count * 3 / 4;
-    // The table holds the distinct records at most half full. It starts at count / 2 slots
-    // (a mesh's count / 6 distinct records fit, in 512 KiB for 262,140 vertices: the second
-    // level cache, where 2 x count slots were 2 MiB) and grows 4x when that fills.
+    // At least 2 x count slots, so the table is never more than 3/8 full and needs no growing.
     size_t cap = 256;
-    while (cap < count / 2) cap *= 2;
+    while (cap < 2 * count) cap *= 2;
     dedupeTable_.assign(cap, UINT32_MAX);
     uniqueVertices_.clear();
     uniqueVertices_.reserve(limit + 1);
@@ -765,48 +763,37 @@ bool Context::dedupeVertices(const std::vector<ImmediateVertex>& v, size_t count
     dedupeHashes_.resize(count);
     const ImmediateVertex* const in = v.data();
     uint32_t* const hashes = dedupeHashes_.data();
-    uint32_t* table = dedupeTable_.data();
+    uint32_t* const table = dedupeTable_.data();
     uint32_t* const indices = dedupeIndices_.data();
-    uint32_t mask = uint32_t(cap - 1);  // a local, whose address no store may alias
-    for (size_t i = 0; i < count; ++i) hashes[i] = uint32_t(hashRecord(in[i]));
+    const uint32_t mask = uint32_t(cap - 1);
+    for (size_t i = 0; i < count; ++i) hashes[i] = uint32_t(hashRecord(in[i])) & mask;
     constexpr size_t Ahead = 64;
+    // Never reallocated (reserved above), so read through a local pointer.
+    const ImmediateVertex* const unique = uniqueVertices_.data();
     uint32_t distinct = 0;  // uniqueVertices_.size()
-    for (size_t i = 0; i < count; ++i) {
-        if (i + Ahead < count) {
-            __builtin_prefetch(&table[hashes[i + Ahead] & mask]);
-            const uint32_t u = table[hashes[i + Ahead / 2] & mask];
-            if (u != UINT32_MAX) __builtin_prefetch(&uniqueVertices_[u]);
-        }
+    // Returns false when the records are too few repeats to be worth it.
+    auto probe = [&](size_t i) __attribute__((always_inline)) {
         const ImmediateVertex& r = in[i];
-        uint32_t at = hashes[i] & mask, u;
-        while ((u = table[at]) != UINT32_MAX && !sameRecord(uniqueVertices_[u], r))
-            at = (at + 1) & mask;
+        uint32_t at = hashes[i], u;
+        while ((u = table[at]) != UINT32_MAX && !sameRecord(unique[u], r)) at = (at + 1) & mask;
         if (u == UINT32_MAX) {  // a new record
             if (distinct == limit) return false;
             table[at] = u = distinct++;
             uniqueVertices_.push_back(r);
-            if (2 * size_t(distinct) > cap) {
-                cap = growDedupeTable(cap);
-                table = dedupeTable_.data();
-                mask = uint32_t(cap - 1);
-            }
         }
         indices[i] = u;
+        return true;
+    };
+    size_t i = 0;
+    for (; i + Ahead < count; ++i) {  // with both prefetches, then without them
+        __builtin_prefetch(&table[hashes[i + Ahead]]);
+        const uint32_t u = table[hashes[i + Ahead / 2]];
+        if (u != UINT32_MAX) __builtin_prefetch(&unique[u]);
+        if (!probe(i)) return false;
     }
+    for (; i < count; ++i)
+        if (!probe(i)) return false;
     return true;
-}
-
-size_t Context::growDedupeTable(size_t cap) {
-    cap *= 4;
-    const uint32_t mask = uint32_t(cap - 1);
-    dedupeTable_.assign(cap, UINT32_MAX);
-    uint32_t* const table = dedupeTable_.data();
-    for (uint32_t u = 0; u < uint32_t(uniqueVertices_.size()); ++u) {
-        uint32_t at = uint32_t(hashRecord(uniqueVertices_[u])) & mask;
-        while (table[at] != UINT32_MAX) at = (at + 1) & mask;
-        table[at] = u;
-    }
-    return cap;
 }
 
 void Context::drawVertices(GLenum mode, const std::vector<ImmediateVertex>& vIn, size_t count,

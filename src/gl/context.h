@@ -283,9 +283,6 @@ class Context {
     /// Finds the distinct records among v[0, count) (uniqueVertices_, with dedupeIndices_
     /// naming each vertex's record); true when an indexed draw over them is worth it.
     bool dedupeVertices(const std::vector<ImmediateVertex>& v, size_t count);
-    /// dedupeVertices' table, 4x its `cap` slots with the distinct records so far; returns
-    /// the new slot count.
-    size_t growDedupeTable(size_t cap);
     std::vector<ImmediateVertex> uniqueVertices_;
     std::vector<uint32_t> dedupeIndices_, dedupeTable_;
     std::vector<uint32_t> dedupeHashes_;  ///< per record, its first slot in dedupeTable_

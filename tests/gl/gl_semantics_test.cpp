@@ -648,8 +648,8 @@ void setupLitScene() {
 TEST_F(GlTest, ImmediateModeOverDistinctVerticesMatchesDrawArrays) {
     init(96, 80);
     // Every corner repeated (289 distinct of 1536); 3 in 5 made distinct by their alpha
-    // (~1000: the dedupe table, sized for count / 6 distinct, grows); all distinct (more than
-    // the 3/4 that is worth an indexed draw: the scan stops and the draw is not indexed).
+    // (~1000, under the 3/4 that is worth an indexed draw); all distinct (more than that: the
+    // scan stops and the draw is not indexed).
     for (int variant = 0; variant < 3; ++variant) {
         std::vector<Corner> corners = gridCorners();
         for (size_t k = 0; k < corners.size(); ++k)

@@ -199,49 +199,29 @@ TEST(FastClear, EveryDrawAppliesThemWhateverItReturns) {
     const std::vector<vec4> pos = {vec4(5, 5, 0, 1), vec4(6, 5, 0, 1), vec4(5, 6, 0, 1)};
     struct Case {
         const char* name;
-        std::function<Result<DrawStats>(Renderer&, Framebuffer&)> draw;
+        uint32_t count;
+        IndexType indexType;
+        bool emptyScissor;
         bool ok;
     };
     const std::vector<Case> cases = {
-        {"no vertices",
-         [&](Renderer& r, Framebuffer& fb) {
-             DrawCall dc;
-             dc.count = 0;
-             return r.draw(fb, harness::fullViewport(fb), prog, harness::makeAttribs(pos), dc);
-         },
-         true},
-        {"everything outside the view",
-         [&](Renderer& r, Framebuffer& fb) {
-             DrawCall dc;
-             dc.count = 3;
-             return r.draw(fb, harness::fullViewport(fb), prog, harness::makeAttribs(pos), dc);
-         },
-         true},
-        {"an empty scissor",
-         [&](Renderer& r, Framebuffer& fb) {
-             PipelineState st = harness::fullViewport(fb);
-             st.scissorTest = true;
-             st.scissor = {10, 10, 0, 0};
-             DrawCall dc;
-             dc.count = 3;
-             return r.draw(fb, st, prog, harness::makeAttribs(pos), dc);
-         },
-         true},
-        {"an indexed draw without indices (an Error)",
-         [&](Renderer& r, Framebuffer& fb) {
-             DrawCall dc;
-             dc.count = 3;
-             dc.indexType = IndexType::UInt16;
-             return r.draw(fb, harness::fullViewport(fb), prog, harness::makeAttribs(pos), dc);
-         },
-         false},
+        {"no vertices", 0, IndexType::None, false, true},
+        {"everything outside the view", 3, IndexType::None, false, true},
+        {"an empty scissor", 3, IndexType::None, true, true},
+        {"an indexed draw without indices (an Error)", 3, IndexType::UInt16, false, false},
     };
     for (const Case& c : cases) {
         Framebuffer fb = noisyBuffer();
         fb.deferClearColor(vec4(0.25f, 0.5f, 0.75f, 1.0f));
         fb.deferClearDepth(0.5);
+        PipelineState st = harness::fullViewport(fb);
+        st.scissorTest = c.emptyScissor;
+        st.scissor = {10, 10, 0, 0};
+        DrawCall dc;
+        dc.count = c.count;
+        dc.indexType = c.indexType;
         Renderer r;
-        EXPECT_EQ(c.draw(r, fb).ok(), c.ok) << c.name;
+        EXPECT_EQ(r.draw(fb, st, prog, harness::makeAttribs(pos), dc).ok(), c.ok) << c.name;
         EXPECT_FALSE(fb.clearPending()) << c.name;
         EXPECT_TRUE(read(fb) == want) << c.name;
     }
