@@ -11,6 +11,7 @@
 #include "gl/fixed_function.h"
 #include "math/transform.h"
 #include "shader/builtin_programs.h"
+#include "util/thread_pool.h"
 
 namespace sgl::gl {
 
@@ -766,7 +767,15 @@ bool Context::dedupeVertices(const std::vector<ImmediateVertex>& v, size_t count
     uint32_t* const table = dedupeTable_.data();
     uint32_t* const indices = dedupeIndices_.data();
     const uint32_t mask = uint32_t(cap - 1);
-    for (size_t i = 0; i < count; ++i) hashes[i] = uint32_t(hashRecord(in[i])) & mask;
+    // The hashes on the draw's threads (a third of the work; the probes stay in order, so the
+    // records are numbered as one thread numbers them).
+    constexpr size_t HashChunk = 16384;
+    ThreadPool::shared().parallelFor(
+        uint32_t((count + HashChunk - 1) / HashChunk), [&](uint32_t c) {
+            const size_t end = std::min(count, (size_t(c) + 1) * HashChunk);
+            for (size_t i = size_t(c) * HashChunk; i < end; ++i)
+                hashes[i] = uint32_t(hashRecord(in[i])) & mask;
+        });
     constexpr size_t Ahead = 64;
     // Never reallocated (reserved above), so read through a local pointer.
     const ImmediateVertex* const unique = uniqueVertices_.data();
