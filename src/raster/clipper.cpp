@@ -6,6 +6,9 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "raster/vertex_processor.h"
 
@@ -53,6 +56,11 @@ ClipPlanes ClipPlanes::forViewport(const Viewport& vp, ClipDepth depth) {
     set(4, -1, 0, 0, xMax, 0);  // x <= xMax * w
     set(5, 0, 1, 0, -yMin, 0);
     set(6, 0, -1, 0, yMax, 0);
+    const double pairs[6][2] = {
+        {p.plane[Near][2], p.plane[Far][2]}, {p.plane[Near][3], p.plane[Far][3]},
+        {p.plane[3][0], p.plane[4][0]},      {p.plane[3][3], p.plane[4][3]},
+        {p.plane[5][1], p.plane[6][1]},      {p.plane[5][3], p.plane[6][3]}};
+    std::memcpy(p.pairs, pairs, sizeof pairs);
     return p;
 }
 
@@ -81,15 +89,28 @@ uint32_t ClipPlanes::outcode(const float* pos) const {
         ((bits[2] & 0x7f800000u) != 0x7f800000u) & ((bits[3] & 0x7f800000u) != 0x7f800000u);
     if (!finite) return outcodeFull(pos);
     const double x = pos[0], y = pos[1], z = pos[2], w = pos[3];
-    const double d[Count] = {
-        plane[Near][2] * z + plane[Near][3] * w, plane[Far][2] * z + plane[Far][3] * w,
-        plane[WPlane][3] * w + offset[WPlane],   plane[3][0] * x + plane[3][3] * w,
-        plane[4][0] * x + plane[4][3] * w,       plane[5][1] * y + plane[5][3] * w,
-        plane[6][1] * y + plane[6][3] * w,
+    // The planes in pairs, two lanes of the same operations (so the same bits) as one at a time:
+    // {near, far} = c z + d w, {left, right} = c x + d w, {bottom, top} = c y + d w.
+    using D2 = double __attribute__((vector_size(16)));
+    using M2 = int64_t __attribute__((vector_size(16)));
+    D2 c[6];
+    std::memcpy(c, pairs, sizeof c);
+    const D2 W = {w, w};
+    const D2 nearFar = c[0] * D2{z, z} + c[1] * W;
+    const D2 leftRight = c[2] * D2{x, x} + c[3] * W;
+    const D2 bottomTop = c[4] * D2{y, y} + c[5] * W;
+    const double wPlane = plane[WPlane][3] * w + offset[WPlane];
+    // A lane is outside when !(d >= 0) (NaN included): the two bits of the lanes not inside.
+    auto outside = [](D2 d) {
+        const M2 in = d >= 0.0;
+#if defined(__SSE2__)
+        return uint32_t(_mm_movemask_pd(__m128d(in))) ^ 3u;
+#else
+        return uint32_t(in[0] == 0) | uint32_t(in[1] == 0) << 1;
+#endif
     };
-    uint32_t code = 0;
-    for (int i = 0; i < Count; ++i) code |= uint32_t(!(d[i] >= 0.0)) << i;
-    return code;
+    return outside(nearFar) | uint32_t(!(wPlane >= 0.0)) << WPlane | outside(leftRight) << 3 |
+           outside(bottomTop) << 5;
 }
 
 namespace {

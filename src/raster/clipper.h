@@ -23,6 +23,9 @@ struct ClipPlanes {
     static constexpr int Count = 7;  // near, far, w, left, right, bottom, top
     double plane[Count][4];
     double offset[Count];
+    /// outcode's coefficients in pairs (filled by forViewport): {near, far} z and w, {left,
+    /// right} x and w, {bottom, top} y and w.
+    alignas(16) double pairs[6][2];
 
     /// Planes for a viewport (width, height > 0) and a clip-depth convention.
     static ClipPlanes forViewport(const Viewport& vp, ClipDepth depth);
