@@ -127,9 +127,12 @@ private:
                       const float* provoking, uint8_t edges, Batch& b, Chunk& k);
     /// emitTriangle for a triangle whose vertices are all inside (outcodes 0), when it is
     /// culled or drawn filled without offset; returns false, having changed nothing, for any
-    /// other, which emitTriangle then takes.
-    bool emitUnclippedFill(const float* const (&v)[3], const PostVertex* const (&post)[3],
-                           const float* provoking, Batch& b, Chunk& k);
+    /// other, which emitTriangle then takes. Inline into setupPrimitive, its one caller (both
+    /// in pipeline.cpp): the call's register saves were 2% of the bunny's instructions.
+    [[gnu::always_inline]] inline bool emitUnclippedFill(const float* const (&v)[3],
+                                                         const PostVertex* const (&post)[3],
+                                                         const float* provoking, Batch& b,
+                                                         Chunk& k);
     /// `post`: the ends' records when a and b are shaded vertices (not clipped or made).
     void emitLine(const float* a, const float* b, const float* provoking, float width,
                   double depthOffset, bool frontFacing, Batch& batch, Chunk& k,
