@@ -120,9 +120,12 @@ private:
         static constexpr uint32_t InvalidVertex = 1u << 31;
     };
     static_assert(sizeof(PostVertex) == 32);
-    /// Clips, sets up and stores one primitive of NV vertices (1, 2 or 3).
+    /// Clips, sets up and stores one primitive of NV vertices (1, 2 or 3). Inline into the
+    /// front end's primitive loop (pipeline.cpp), as emitUnclippedFill is into it: -1.5% of
+    /// the bunny's instructions.
     template <int NV>
-    void setupPrimitive(const AssembledPrimitive& p, bool vertexEdgeFlags, Batch& b, Chunk& k);
+    [[gnu::always_inline]] inline void setupPrimitive(const AssembledPrimitive& p,
+                                                      bool vertexEdgeFlags, Batch& b, Chunk& k);
     void emitTriangle(const float* const (&v)[3], const PostVertex* const (&post)[3],
                       const float* provoking, uint8_t edges, Batch& b, Chunk& k);
     /// emitTriangle for a triangle whose vertices are all inside (outcodes 0), when it is
