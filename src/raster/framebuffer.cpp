@@ -133,55 +133,52 @@ void Framebuffer::fillDepth(Rect r, uint32_t key) {
     }
 }
 
+void Framebuffer::applyPendingColor(const Rect& area) {
+    if (pendingColor_.on)
+        fillColor(overlap(area, pendingColor_.rect), pendingColor_.packed, pendingColor_.mask);
+}
+
+void Framebuffer::applyPendingDepth(const Rect& area) {
+    if (pendingDepth_.on) fillDepth(overlap(area, pendingDepth_.rect), pendingDepth_.key);
+}
+
 void Framebuffer::clearColor(vec4 rgba, const Rect* scissor, const bool* mask) {
-    if (pendingColor_.on) {  // the earlier clear first, as it was asked for first
-        fillColor(pendingColor_.rect, pendingColor_.packed,
-                  pendingColor_.all ? nullptr : pendingColor_.mask);
-        pendingColor_.on = false;
-    }
+    applyPendingColor(clearRect(nullptr));  // the earlier clear first, as it was asked first
+    pendingColor_.on = false;
     fillColor(clearRect(scissor), packColor(rgba), mask);
 }
 
 void Framebuffer::clearDepth(double z, const Rect* scissor) {
     if (depthFormat_ == DepthFormat::None) return;
-    if (pendingDepth_.on) {
-        fillDepth(pendingDepth_.rect, pendingDepth_.key);
-        pendingDepth_.on = false;
-    }
+    applyPendingDepth(clearRect(nullptr));
+    pendingDepth_.on = false;
     fillDepth(clearRect(scissor), depthToKey(depthFormat_, z));
 }
 
 void Framebuffer::deferClearColor(vec4 rgba, const Rect* scissor, const bool* mask) {
     const Rect r = clearRect(scissor);
-    const bool all = allChannels(mask);
     // A clear that leaves no pixel of the earlier one showing replaces it; otherwise the
     // earlier one is done now, so that the two apply in order.
-    if (pendingColor_.on && !(all && contains(r, pendingColor_.rect))) {
-        fillColor(pendingColor_.rect, pendingColor_.packed,
-                  pendingColor_.all ? nullptr : pendingColor_.mask);
-    }
+    if (!(allChannels(mask) && contains(r, pendingColor_.rect)))
+        applyPendingColor(clearRect(nullptr));
     pendingColor_.on = r.width > 0 && r.height > 0;
     pendingColor_.rect = r;
     pendingColor_.packed = packColor(rgba);
-    pendingColor_.all = all;
-    for (int k = 0; k < 4; ++k) pendingColor_.mask[k] = all || mask[k];
+    for (int k = 0; k < 4; ++k) pendingColor_.mask[k] = !mask || mask[k];
 }
 
 void Framebuffer::deferClearDepth(double z, const Rect* scissor) {
     if (depthFormat_ == DepthFormat::None) return;
     const Rect r = clearRect(scissor);
-    if (pendingDepth_.on && !contains(r, pendingDepth_.rect))
-        fillDepth(pendingDepth_.rect, pendingDepth_.key);
+    if (!contains(r, pendingDepth_.rect)) applyPendingDepth(clearRect(nullptr));
     pendingDepth_.on = r.width > 0 && r.height > 0;
     pendingDepth_.rect = r;
     pendingDepth_.key = depthToKey(depthFormat_, z);
 }
 
 void Framebuffer::applyPendingClears(const Rect& area) {
-    if (pendingColor_.on)
-        fillColor(overlap(area, pendingColor_.rect), pendingColor_.packed,
-                  pendingColor_.all ? nullptr : pendingColor_.mask);
-    if (pendingDepth_.on) fillDepth(overlap(area, pendingDepth_.rect), pendingDepth_.key);
+    applyPendingColor(area);
+    applyPendingDepth(area);
 }
 
 void Framebuffer::resolveClears() {

@@ -85,12 +85,16 @@ private:
     void fillColor(Rect r, uint32_t packed, const bool* mask);
     void fillDepth(Rect r, uint32_t key);
 
+    /// The pixels of a deferred clear within `area`, for applyPendingClears and for the
+    /// clears that must come after it.
+    void applyPendingColor(const Rect& area);
+    void applyPendingDepth(const Rect& area);
+
     struct PendingColor {
         bool on = false;
         Rect rect;  ///< within the buffer
         uint32_t packed = 0;
-        bool all = true;  ///< every channel written (else `mask`)
-        bool mask[4] = {true, true, true, true};
+        bool mask[4] = {true, true, true, true};  ///< the channels written
     };
     struct PendingDepth {
         bool on = false;
