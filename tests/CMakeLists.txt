@@ -36,10 +36,11 @@ softgl_add_test(softgl_raster_test
           raster/direct_color_test.cpp
           raster/vertex_processor_test.cpp
           raster/fast_clear_test.cpp
+          raster/setup_batch_test.cpp
   LIBS softgl_raster softgl_shader softgl_math softgl_util)
 target_include_directories(softgl_raster_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# The SIMD builds of the triangle kernel and of the fragment-stage lanes define nothing outside
-# their own namespaces.
+# The SIMD builds of the triangle kernel, the batch set-up and the fragment-stage lanes define
+# nothing outside their own namespaces.
 add_test(NAME raster_kernel_symbols
   COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/raster/check_kernel_symbols.sh
           $<TARGET_OBJECTS:softgl_raster> $<TARGET_OBJECTS:softgl_shader>

@@ -75,6 +75,9 @@ struct Renderer::Batch {
     int varyings;
     bool deferAll;  ///< painter's mode: keep everything until the end of the draw
     float lineWidth;
+    /// The batch set-up for four unclipped triangles at once, when every triangle of the draw
+    /// that is unclipped and kept is drawn filled without offset (emitUnclippedFill's case).
+    TriangleBatchSetup setupBatch;
 };
 
 Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
@@ -189,6 +192,10 @@ Result<DrawStats> Renderer::drawPrimitives(Framebuffer& fb, const PipelineState&
     b.varyings = layout.count;
     b.deferAll = state.painterSort;
     b.lineWidth = state.lineWidth;
+    b.setupBatch = state.polygonModeFront == PolygonMode::Fill &&
+                           state.polygonModeBack == PolygonMode::Fill && !state.polygonOffset.fill
+                       ? selectTriangleBatchSetup()
+                       : nullptr;
     // The fragments' depth is the rasterizer's (no gl_FragDepth) and a failed test has no
     // other effect, so a triangle whose every fragment fails may be skipped.
     b.depthReject =
@@ -250,26 +257,72 @@ Result<DrawStats> Renderer::drawPrimitives(Framebuffer& fb, const PipelineState&
             k.binner.resize(fb.width(), fb.height());
             const size_t first = b.deferAll ? begin : begin + size_t(c) * ChunkPrimitives;
             const size_t last = b.deferAll ? end : std::min(end, first + ChunkPrimitives);
+            // Requests what primitive i + PostAhead and the record after the next WriteAhead
+            // will need: the vertex records of the primitive PostAhead places on (a mesh's
+            // indices jump about, and their misses would otherwise stall each primitive's
+            // setup), and the set-up record's lines for writing. Those are read by every
+            // thread that rasterizes their tiles and written over in the next batch (without
+            // PREFETCHW the other core's copies cost each thread about half its front-end
+            // speed on two cores).
+            auto prefetchFor = [&]<int NV>(size_t i, size_t records) {
+                if (i + PostAhead < last) {
+                    const AssembledPrimitive ahead = primitiveAt(i + PostAhead);
+                    for (int j = 0; j < NV; ++j)
+                        if (ahead.v[j] < slots) __builtin_prefetch(&post_[ahead.v[j]]);
+                }
+                const TriangleSetup* out = k.triangles.data() + records;
+                for (size_t o = 0; o < sizeof(TriangleSetup); o += CacheLine)
+                    prefetchForWrite(out, WriteAhead * sizeof(TriangleSetup) + o);
+            };
+            // Triangles i .. i + 3 through the batch set-up when all four are in range and
+            // unclipped (vertex outcodes 0), which is emitUnclippedFill's work for each;
+            // false, having done nothing, otherwise.
+            auto setupFour = [&](size_t i) {
+                AssembledPrimitive p[4];
+                bool inRange = true;
+                for (int j = 0; j < 4; ++j) {
+                    p[j] = primitiveAt(i + size_t(j));
+                    for (int v = 0; v < 3; ++v) inRange &= p[j].v[v] != OutOfRangeSlot;
+                }
+                if (!inRange) return false;
+                uint32_t codes = 0;
+                for (int j = 0; j < 4; ++j)
+                    for (int v = 0; v < 3; ++v) codes |= post_[p[j].v[v]].code;
+                if (codes) return false;
+                for (int j = 0; j < 4; ++j)
+                    prefetchFor.template operator()<3>(i + size_t(j),
+                                                       k.triangles.size() + size_t(j));
+                TriangleBatch in;
+                for (int j = 0; j < 4; ++j) {
+                    for (int v = 0; v < 3; ++v) {
+                        in.w[j][v] = &post_[p[j].v[v]];
+                        in.vertex[j][v] = shaded_.at(p[j].v[v]);
+                    }
+                    in.provoking[j] = shaded_.at(p[j].provoking);
+                }
+                TriangleSetup* const out = k.triangles.next(4);
+                const int kept =
+                    b.setupBatch(in, b.clip, state.cull, state.frontFace, out, k.stats.culled);
+                for (int j = 0; j < kept; ++j) {
+                    k.triangles.push();
+                    submit(k, makeCommand(CommandKind::Triangle, uint32_t(k.triangles.size() - 1)),
+                           out[j].bounds, b.deferAll);
+                }
+                return true;
+            };
             // The loop compiled per vertex count, so that setupPrimitive has no loop or
             // branch on it.
             auto setupAll = [&]<int NV>() {
-                for (size_t i = first; i < last; ++i) {
-                    // The vertex records of the primitive PostAhead places on: a mesh's indices
-                    // jump about, and their misses would otherwise stall each primitive's
-                    // setup.
-                    if (i + PostAhead < last) {
-                        const AssembledPrimitive ahead = primitiveAt(i + PostAhead);
-                        for (int j = 0; j < NV; ++j)
-                            if (ahead.v[j] < slots) __builtin_prefetch(&post_[ahead.v[j]]);
+                for (size_t i = first; i < last;) {
+                    if constexpr (NV == 3) {
+                        if (b.setupBatch && i + 4 <= last && setupFour(i)) {
+                            i += 4;
+                            continue;
+                        }
                     }
-                    // The set-up records are read by every thread that rasterizes their
-                    // tiles; written over in the next batch, their lines are requested for
-                    // writing ahead (without PREFETCHW the other core's copies cost each
-                    // thread about half its front-end speed on two cores).
-                    const TriangleSetup* out = k.triangles.data() + k.triangles.size();
-                    for (size_t o = 0; o < sizeof(TriangleSetup); o += CacheLine)
-                        prefetchForWrite(out, WriteAhead * sizeof(TriangleSetup) + o);
+                    prefetchFor.template operator()<NV>(i, k.triangles.size());
                     setupPrimitive<NV>(primitiveAt(i), vertexEdgeFlags, b, k);
+                    ++i;
                 }
             };
             switch (nv) {

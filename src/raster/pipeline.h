@@ -79,6 +79,11 @@ private:
             if (size_ == capacity_) grow();
             return data_[size_];
         }
+        /// The n slots past the last, for records written together and then pushed.
+        T* next(size_t n) {
+            while (size_ + n > capacity_) grow();
+            return data_.get() + size_;
+        }
         void push() { ++size_; }
         void clear() { size_ = 0; }
         size_t size() const { return size_; }

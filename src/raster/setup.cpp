@@ -2,9 +2,11 @@
 #include "raster/setup.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "raster/limits.h"
+#include "util/simd_target.h"
 
 namespace sgl {
 
@@ -92,6 +94,48 @@ bool setupPoint(const WindowVertex& w, const float* vertex, float size, const Pi
                                    int(std::ceil(p.x + half)), int(std::ceil(p.y + half))},
                          clip);
     return !p.bounds.empty();
+}
+
+// ---- The batch set-up's builds (setup_simd.inc) and the choice between them, as for the
+// triangle kernel (tile_rasterizer.cpp).
+
+namespace simd_scalar {
+int setupTriangleBatch(const TriangleBatch&, const PixelRect&, CullMode, FrontFace, TriangleSetup*,
+                       uint64_t&);
+}
+namespace simd_vector {
+int setupTriangleBatch(const TriangleBatch&, const PixelRect&, CullMode, FrontFace, TriangleSetup*,
+                       uint64_t&);
+}
+#if SGL_HAVE_AVX2_BUILD
+namespace simd_avx2 {
+int setupTriangleBatch(const TriangleBatch&, const PixelRect&, CullMode, FrontFace, TriangleSetup*,
+                       uint64_t&);
+}
+#endif
+
+namespace {
+std::atomic<bool> setupBatches{true};
+}  // namespace
+
+void setTriangleSetupBatches(bool enabled) { setupBatches.store(enabled); }
+
+TriangleBatchSetup selectTriangleBatchSetup() {
+    if (!setupBatches.load(std::memory_order_relaxed)) return nullptr;
+    switch (simdTarget()) {
+        case SimdTarget::Scalar:
+            return simd_scalar::setupTriangleBatch;
+        case SimdTarget::Vector:
+            return simd_vector::setupTriangleBatch;
+        case SimdTarget::Avx2:
+        case SimdTarget::Avx512:
+#if SGL_HAVE_AVX2_BUILD
+            return simd_avx2::setupTriangleBatch;
+#else
+            break;
+#endif
+    }
+    return simd_scalar::setupTriangleBatch;
 }
 
 }  // namespace sgl

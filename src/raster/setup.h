@@ -232,6 +232,29 @@ static_assert(2.0 * (2.0 * GuardBandPixels * double(SubPixelScale)) < 2147483648
     return true;
 }
 
+/// Four triangles for the batch set-up: per lane, window vertices whose clip outcodes are all
+/// 0 (finite and inside the guard band), their vertex records and the provoking vertex.
+struct TriangleBatch {
+    const WindowVertex* w[4][3];
+    const float* vertex[4][3];
+    const float* provoking[4];
+};
+
+/// The front end's path for unclipped triangles drawn filled without offset
+/// (Renderer::emitUnclippedFill), four at once, one per SIMD lane: facing from the signed area
+/// of the window coordinates (GL 4.6 §14.6.1 (14.8)) with `front` the front face's winding,
+/// culling by `cull`, then setupTriangleInline's Raster set-up with frontFacing the facing.
+/// The kept triangles' records go to out[0, n) in lane order and n is returned; `culled`
+/// gains the lanes culled or of zero area. Every build gives the records of
+/// setupTriangleInline bit for bit (setup_simd.inc; tests/raster/setup_batch_test).
+using TriangleBatchSetup = int (*)(const TriangleBatch& in, const PixelRect& clip, CullMode cull,
+                                   FrontFace front, TriangleSetup* out, uint64_t& culled);
+/// The build of the current SIMD target (util/simd_target.h), or nullptr when batches are off.
+TriangleBatchSetup selectTriangleBatchSetup();
+/// For tests: with false, selectTriangleBatchSetup returns nullptr and the front end sets every
+/// triangle up alone (which must give the same records and pixels).
+void setTriangleSetupBatches(bool enabled);
+
 /// Polygon offset for a triangle (GL 4.6 §14.6.5): factor * max(|dz/dx|, |dz/dy|) +
 /// units * r, r from the depth format. Uses the snapped positions and window depths.
 double polygonOffset(const TriangleSetup& t, const PolygonOffset& po, DepthFormat format);

@@ -157,6 +157,19 @@ SGL_SIMD_INLINE Lanes<T> operator<<(Lanes<T> a, int n) {
 #endif
 }
 
+/// Shift right of integer lanes by the same count: arithmetic for signed lanes (floor
+/// division by 2^n, as C++20 defines >> of a negative value).
+template <class T>
+SGL_SIMD_INLINE Lanes<T> operator>>(Lanes<T> a, int n) {
+#if SGL_SIMD_SCALAR
+    Lanes<T> r;
+    for (int i = 0; i < 4; ++i) r.v[i] = T(a.v[i] >> n);
+    return r;
+#else
+    return {a.v >> n};
+#endif
+}
+
 template <class T>
 SGL_SIMD_INLINE Lanes<T> operator-(Lanes<T> a) {
     return Lanes<T>::splat(T(0)) - a;

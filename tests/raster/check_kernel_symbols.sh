@@ -1,9 +1,9 @@
 #!/bin/sh
-# The triangle kernel's builds and the fragment-stage lane builds are compiled with different -m
-# flags (src/raster/CMakeLists.txt, src/shader/CMakeLists.txt). An inline function emitted out
-# of line by the AVX2 build could be picked by the linker for every caller and then crash a CPU
-# without AVX2, so each build's object may define only functions of its own namespace
-# sgl::simd_<build>. Arguments: the objects of softgl_raster and softgl_shader.
+# The triangle kernel's builds, the batch set-up's and the fragment-stage lane builds are
+# compiled with different -m flags (src/raster/CMakeLists.txt, src/shader/CMakeLists.txt). An
+# inline function emitted out of line by the AVX2 build could be picked by the linker for every
+# caller and then crash a CPU without AVX2, so each build's object may define only functions of
+# its own namespace sgl::simd_<build>. Arguments: the objects of softgl_raster and softgl_shader.
 status=0
 found=0
 for obj in "$@"; do
@@ -11,6 +11,9 @@ for obj in "$@"; do
         *tile_rasterizer_scalar.cpp.o) ns=simd_scalar ;;
         *tile_rasterizer_vector.cpp.o) ns=simd_vector ;;
         *tile_rasterizer_avx2.cpp.o) ns=simd_avx2 ;;
+        *setup_scalar.cpp.o) ns=simd_scalar ;;
+        *setup_vector.cpp.o) ns=simd_vector ;;
+        *setup_avx2.cpp.o) ns=simd_avx2 ;;
         *builtin_lanes_vector.cpp.o) ns=simd_vector ;;
         *builtin_lanes_avx2.cpp.o) ns=simd_avx2 ;;
         *builtin_lanes_avx512.cpp.o) ns=simd_avx512 ;;
@@ -28,8 +31,8 @@ for obj in "$@"; do
     fi
 done
 if [ "$found" -lt 3 ]; then
-    echo "expected the kernel and lane objects among the arguments, found $found"
+    echo "expected the kernel, set-up and lane objects among the arguments, found $found"
     exit 1
 fi
-[ $status -eq 0 ] && echo "kernel and lane objects checked: $found"
+[ $status -eq 0 ] && echo "kernel, set-up and lane objects checked: $found"
 exit $status
