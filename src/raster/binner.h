@@ -39,14 +39,12 @@ public:
         const int ty1 = std::min(tilesY_ - 1, bounds.y1 >> TileSizeLog2);
         const size_t stride = size_t(tilesX_);
         std::vector<uint32_t>* row = tiles_.data() + size_t(ty0) * stride;
+        if (tx0 == tx1 && ty0 == ty1) {  // one tile: most primitives of a detailed mesh
+            append(row[tx0], command);
+            return;
+        }
         for (int ty = ty0; ty <= ty1; ++ty, row += stride)
-            for (int tx = tx0; tx <= tx1; ++tx) {
-                std::vector<uint32_t>& list = row[tx];
-                // The rasterizing threads read this list in the last batch: its next line is
-                // requested for writing ahead, so the store need not wait for their copies.
-                prefetchForWrite(list.data() + list.size(), CacheLine);
-                list.push_back(command);
-            }
+            for (int tx = tx0; tx <= tx1; ++tx) append(row[tx], command);
     }
     void clear();
 
@@ -59,6 +57,12 @@ public:
     PixelRect tileRect(int tx, int ty) const;
 
   private:
+    static void append(std::vector<uint32_t>& list, uint32_t command) {
+        // The rasterizing threads read this list in the last batch: its next line is requested
+        // for writing ahead, so the store need not wait for their copies.
+        prefetchForWrite(list.data() + list.size(), CacheLine);
+        list.push_back(command);
+    }
     int width_ = 0, height_ = 0, tilesX_ = 0, tilesY_ = 0;
     std::vector<std::vector<uint32_t>> tiles_;
 };

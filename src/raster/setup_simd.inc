@@ -13,6 +13,9 @@
 //   b y below 2^50, c below 2^51, and the centre tests' terms below 2^52. Every double sum,
 //   difference and product of them is exact, so it is the integer that setupTriangleInline
 //   computes in int64.
+#include <cstddef>
+#include <utility>
+
 #include "raster/limits.h"
 #include "raster/setup.h"
 #include "util/simd.h"
@@ -132,39 +135,52 @@ __attribute__((flatten)) int setupTriangleBatch(const TriangleBatch& in, const P
     }
     const D4 invArea2 = D4::splat(1.0) / area2;
 
-    // The kept lanes' records, in lane order.
-    alignas(32) int32_t A[3][4], B[3][4], Bias[3][4], bounds[4][4];
+    // The kept lanes' records, in lane order. Per lane, the consecutive 32-bit fields a[0..2],
+    // b[0] and b[1..2] and the bounds come from 4x4 transposes of the lanes (so each is one
+    // copy), the rest one field at a time.
+    static_assert(offsetof(TriangleSetup, b) == offsetof(TriangleSetup, a) + 12);
+    static_assert(sizeof(PixelRect) == 16);
+    const auto transpose = [](I4 r0, I4 r1, I4 r2, I4 r3, int32_t (&rows)[4][4]) {
+        F4 in4[4] = {bitcast<float>(r0), bitcast<float>(r1), bitcast<float>(r2),
+                     bitcast<float>(r3)};
+        F4 t4[4];
+        transpose4(in4, t4);
+        for (int l = 0; l < 4; ++l) bitcast<int32_t>(t4[l]).store(rows[l]);
+    };
+    alignas(16) int32_t ab[4][4], b12[4][4], bounds[4][4], Bias[3][4];
+    transpose(ai[0], ai[1], ai[2], bi[0], ab);
+    transpose(bi[1], bi[2], izero, izero, b12);
+    transpose(x0, y0, x1, y1, bounds);
     alignas(32) int64_t C[3][4];
     alignas(32) double inv[4];
     for (int i = 0; i < 3; ++i) {
-        ai[i].store(A[i]);
-        bi[i].store(B[i]);
         bias[i].store(Bias[i]);
         toInt64(ec[i]).store(C[i]);
     }
-    x0.store(bounds[0]);
-    y0.store(bounds[1]);
-    x1.store(bounds[2]);
-    y1.store(bounds[3]);
     invArea2.store(inv);
     int n = 0;
     for (uint32_t m = live; m; m &= m - 1) {
         const int l = __builtin_ctz(m);
         TriangleSetup& t = out[n++];
-        const bool keep = (ccwLanes >> l) & 1u;
-        const int order[3] = {0, keep ? 1 : 2, keep ? 2 : 1};
+        char* const bytes = reinterpret_cast<char*>(&t);
+        std::memcpy(bytes + offsetof(TriangleSetup, a), ab[l], 16);
+        std::memcpy(bytes + offsetof(TriangleSetup, b) + 4, b12[l], 8);
+        std::memcpy(bytes + offsetof(TriangleSetup, bounds), bounds[l], 16);
+        // Vertices 1 and 2 swapped where the snapped triangle is clockwise.
+        const WindowVertex* w[3] = {in.w[l][0], in.w[l][1], in.w[l][2]};
+        const float* v[3] = {in.vertex[l][0], in.vertex[l][1], in.vertex[l][2]};
+        if (!((ccwLanes >> l) & 1u)) {
+            std::swap(w[1], w[2]);
+            std::swap(v[1], v[2]);
+        }
         for (int k = 0; k < 3; ++k) {
-            t.a[k] = A[k][l];
-            t.b[k] = B[k][l];
             t.c[k] = C[k][l];
             t.bias[k] = int8_t(Bias[k][l]);
-            const WindowVertex& w = *in.w[l][order[k]];
-            t.z[k] = w.z;
-            t.invW[k] = w.invW;
-            t.vertex[k] = in.vertex[l][order[k]];
+            t.z[k] = w[k]->z;
+            t.invW[k] = w[k]->invW;
+            t.vertex[k] = v[k];
         }
         t.invArea2 = inv[l];
-        t.bounds = PixelRect{bounds[0][l], bounds[1][l], bounds[2][l], bounds[3][l]};
         t.depthOffset = 0.0;
         t.frontFacing = (frontLanes >> l) & 1u;
         t.provoking = in.provoking[l];

@@ -252,7 +252,9 @@ TEST(SetupBatch, DrawsGiveTheOneTrianglePixelsAndStatistics) {
                 const Drawn alone = draw(CullMode(m), ff);
                 setTriangleSetupBatches(true);
                 const Drawn batched = draw(CullMode(m), ff);
-                if (CullMode(m) != CullMode::FrontAndBack) EXPECT_GT(alone.stats.fragments, 1000u);
+                if (CullMode(m) != CullMode::FrontAndBack) {
+                    EXPECT_GT(alone.stats.fragments, 1000u) << where;
+                }
                 EXPECT_GT(alone.stats.invalid, 0u) << where;
                 EXPECT_GT(alone.stats.clippedAway, 0u) << where;
                 EXPECT_EQ(batched.stats.primitives, alone.stats.primitives) << where;
