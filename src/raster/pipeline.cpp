@@ -18,16 +18,13 @@ namespace sgl {
 
 namespace {
 
-/// Assembled primitives set up before the bins are rasterized and the batch memory reused:
-/// 8K triangle setups (152 bytes each) stay in a core's L2 until the tiles read them. On the
-/// 75K-triangle bunny at 1080p, 8K took 21.4 ms a frame against 23.9 ms for 32K on a quiet
-/// machine; while other tenants loaded it, 64K (fewer passes over the tiles) was ~10% faster.
-constexpr size_t BatchPrimitives = 1 << 13;
 /// How far ahead of its setup a primitive's vertex records are requested (a few hundred
 /// nanoseconds of setup work: about one miss to memory).
 constexpr size_t PostAhead = 8;
-/// Assembled primitives per front-end work item: 8 per batch, enough to balance 2-8 threads.
-constexpr size_t ChunkPrimitives = 1 << 10;
+/// Assembled primitives per front-end work item: 8 per batch, enough to balance 2-8 threads
+/// (against 1K: -0.5% of the bunny's instructions and -0.9% of the sphere's, from fewer
+/// chunk bins for every tile to look through).
+constexpr size_t ChunkPrimitives = 1 << 12;
 /// How far ahead of the next write a chunk's set-up triangles (and the shaded slots' post
 /// records) are requested for writing, in records.
 constexpr size_t WriteAhead = 16;

@@ -46,6 +46,17 @@ struct DrawStats {
 
 class Renderer {
 public:
+  /// Assembled primitives set up before the bins are rasterized and the batch memory reused.
+  /// Each batch visits every tile it touches once (requesting its lines, reading its depth
+  /// bound), so fewer, larger batches touch the framebuffer less; smaller ones keep the set-up
+  /// records (152 bytes each) nearer the core and give coarse depth rejection more batches to
+  /// work from. On the 75K-triangle bunny at 1080p on an AMD Zen 3 (2 vCPUs, 512 KiB L2,
+  /// 2026-12-21), 32K against 8K: -4.1% instructions a frame, and medians of 9 interleaved runs
+  /// 4-20% faster (black and phong, 1 and 2 threads); the 1M sphere -1.0% instructions, 16%
+  /// faster at 2 threads. (On a Zen 5 in 2026-12, 8K had measured faster on a quiet machine.)
+  /// The records of a batch, 5 MiB at most, are far below the peak memory target's margin.
+  static constexpr size_t BatchPrimitives = size_t(1) << 15;
+
   /// Draws into `fb`. Bad arguments (null indices, a program with too many varyings) give an
   /// Error and draw nothing; primitives with out-of-range indices or without a finite
   /// gl_Position are dropped and counted, and a program that never writes gl_Position

@@ -29,9 +29,10 @@ struct Result {
     uint64_t fragments = 0, hidden = 0;
 };
 
-// 30,000 triangles of a few to a few dozen pixels over the whole target, at depths in
-// [0.15, 0.95], each in its own flat colour; every 97th repeats an earlier triangle's depth
-// plane exactly (ties for LEQUAL). `split`: drawn as draws of at most 8,000 triangles.
+// 3.5 batches of triangles (Renderer::BatchPrimitives each) of a few to a few dozen pixels
+// over the whole target, at depths in [0.15, 0.95], each in its own flat colour; every 97th
+// repeats an earlier triangle's depth plane exactly (ties for LEQUAL). `split`: drawn as draws
+// of one batch at most.
 Result render(const Scene& sc, bool split) {
     Framebuffer fb = std::move(Framebuffer::create(W, H, sc.format).value());
     fb.clearColor(vec4(0, 0, 0, 1));
@@ -45,7 +46,7 @@ Result render(const Scene& sc, bool split) {
     std::uniform_real_distribution<float> u(-1.05f, 1.05f), d(-0.12f, 0.12f), z(0.15f, 0.95f),
         c(0.0f, 1.0f);
     std::vector<vec4> pos, col;
-    constexpr int N = 30000;
+    constexpr int N = int(7 * Renderer::BatchPrimitives / 2);
     for (int i = 0; i < N; ++i) {
         const float cx = u(rng), cy = u(rng);
         const float zw = i % 97 == 96 ? (pos[size_t(3 * (i / 2))].z + 1.0f) * 0.5f : z(rng);
@@ -64,7 +65,7 @@ Result render(const Scene& sc, bool split) {
     attribs.attrib[attrib::Color] = {col.data(), AttribType::Float, 4};
     Renderer r;
     Result out;
-    const uint32_t per = split ? 8000u : uint32_t(N);
+    const uint32_t per = split ? uint32_t(Renderer::BatchPrimitives) : uint32_t(N);
     for (uint32_t first = 0; first < uint32_t(N); first += per) {
         DrawCall dc;
         dc.first = 3 * first;
@@ -131,12 +132,13 @@ TEST(CoarseDepth, BoundsDoNotOutliveTheirDraw) {
         dc.count = uint32_t(pos.size());
         return r.draw(fb, st, prog, attribs, dc).value();
     };
-    // 12,000 triangles (2 batches), each copy behind the one before.
-    const std::vector<vec4> nearMany = quads(6000, -0.9f, 1e-4f);
+    // Two batches of triangles, each copy behind the one before.
+    const int copies = int(Renderer::BatchPrimitives / 2) + 1000;
+    const std::vector<vec4> nearMany = quads(copies, -0.9f, 1e-5f);
     fb.clearDepth(1.0);
     const DrawStats first = draw(nearMany);
     EXPECT_GT(first.hiddenInTile, 0u) << "the first draw must leave bounds";
-    for (int far : {1, 6000}) {
+    for (int far : {1, copies}) {
         fb.clearDepth(1.0);
         const DrawStats s = draw(quads(far, 0.8f, 0.0f));
         EXPECT_EQ(s.fragments, uint64_t(W * H)) << far << " far copies: the first one is drawn";

@@ -59,8 +59,8 @@ const Clears Deferred{
     [](Framebuffer& fb, double z, const Rect* s) { fb.deferClearDepth(z, s); }};
 
 // Depth-tested triangles over the whole buffer: `count` of them, so that more than one batch
-// (8192 primitives) runs when count is large; a scissor test when `scissor`, so that tiles
-// outside it get no primitive at all.
+// (Renderer::BatchPrimitives) runs when count is large; a scissor test when `scissor`, so that
+// tiles outside it get no primitive at all.
 void drawScene(Renderer& r, Framebuffer& fb, int count, bool scissor, unsigned seed) {
     PipelineState st = harness::fullViewport(fb);
     st.depthTest = true;
@@ -116,7 +116,7 @@ TEST(FastClear, DeferredClearsGiveThePixelsOfClearsDoneAtOnce) {
          [](Renderer& r, Framebuffer& fb, const Clears& c) {
              c.color(fb, vec4(0.0f, 1.0f, 0.0f, 1.0f), nullptr, nullptr);
              c.depth(fb, 1.0, nullptr);
-             drawScene(r, fb, 20000, false, 3);
+             drawScene(r, fb, int(Renderer::BatchPrimitives) + 2000, false, 3);
          }},
         {"scissored and masked clears",
          [&](Renderer& r, Framebuffer& fb, const Clears& c) {
