@@ -187,6 +187,39 @@ void BM_Setup(benchmark::State& st) {
         double(fe.slots.size() / 3) * double(st.iterations()), benchmark::Counter::kIsRate);
 }
 
+/// BM_Setup's triangles through the batch set-up of the current SIMD build, four at a time
+/// (the front end's path for unclipped filled triangles; the sphere's are all unclipped).
+void BM_SetupBatch(benchmark::State& st) {
+    const int w = int(st.range(0)), h = int(st.range(1));
+    ConstantColorProgram prog;
+    prog.xf = transformsFor(w, h);
+    FrontEnd fe(prog, w, h);
+    const WindowTransform wt = WindowTransform::from({0, 0, w, h}, ClipDepth::NegativeOneToOne);
+    const TriangleBatchSetup batch = selectTriangleBatchSetup();
+    std::vector<TriangleSetup> out(fe.slots.size() / 3 + 4);
+    for (auto _ : st) {
+        size_t n = 0;
+        uint64_t culled = 0;
+        for (size_t t = 0; t + 12 <= fe.slots.size(); t += 12) {
+            WindowVertex wv[4][3];
+            TriangleBatch in;
+            for (int l = 0; l < 4; ++l) {
+                for (int k = 0; k < 3; ++k) {
+                    const float* v = fe.shaded.at(fe.slots[t + size_t(3 * l + k)]);
+                    wv[l][k] = wt.apply(v);
+                    in.w[l][k] = &wv[l][k];
+                    in.vertex[l][k] = v;
+                }
+                in.provoking[l] = in.vertex[l][2];
+            }
+            n += size_t(batch(in, fe.clip, CullMode::None, FrontFace::CCW, &out[n], culled));
+        }
+        benchmark::DoNotOptimize(n);
+    }
+    st.counters["tris/s"] = benchmark::Counter(
+        double(fe.slots.size() / 12 * 4) * double(st.iterations()), benchmark::Counter::kIsRate);
+}
+
 void BM_Binning(benchmark::State& st) {
     const int w = int(st.range(0)), h = int(st.range(1));
     ConstantColorProgram prog;
@@ -256,12 +289,30 @@ void BM_Shade(benchmark::State& st) {
         4.0 * double(quads.size()) * double(st.iterations()), benchmark::Counter::kIsRate);
 }
 
+/// Colour and depth cleared at once on this thread (Framebuffer::clearColor, clearDepth).
 void BM_Clear(benchmark::State& st) {
     const int w = int(st.range(0)), h = int(st.range(1));
     auto fb = Framebuffer::create(w, h, DepthFormat::D24S8);
     for (auto _ : st) {
         fb->clearColor(vec4(bench_clear[0], bench_clear[1], bench_clear[2], bench_clear[3]));
         fb->clearDepth(1.0);
+        benchmark::DoNotOptimize(fb->color(0, 0));
+    }
+    st.counters["pixels/s"] =
+        benchmark::Counter(double(w) * h * double(st.iterations()), benchmark::Counter::kIsRate);
+}
+
+/// The same clears deferred (glClear's path), then applied by Renderer::resolveClears in
+/// bands of tiles on one thread: a frame cleared and not drawn into.
+void BM_ClearDeferred(benchmark::State& st) {
+    const int w = int(st.range(0)), h = int(st.range(1));
+    auto fb = Framebuffer::create(w, h, DepthFormat::D24S8);
+    Renderer renderer;
+    renderer.setThreadPool(&singleThread());
+    for (auto _ : st) {
+        fb->deferClearColor(vec4(bench_clear[0], bench_clear[1], bench_clear[2], bench_clear[3]));
+        fb->deferClearDepth(1.0);
+        renderer.resolveClears(*fb);
         benchmark::DoNotOptimize(fb->color(0, 0));
     }
     st.counters["pixels/s"] =
@@ -308,10 +359,12 @@ void DrawArgs(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_Transform)->Name("BM_Transform/640")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Clip)->Name("BM_Clip/640")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Setup)->Apply(Sizes)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SetupBatch)->Apply(Sizes)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Binning)->Apply(Sizes)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Raster)->Apply(Sizes)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Shade)->Name("BM_Shade/640")->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Clear)->Apply(Sizes)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ClearDeferred)->Apply(Sizes)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Draw)->Apply(DrawArgs)->Unit(benchmark::kMillisecond);
 
 }  // namespace
