@@ -8,6 +8,11 @@
 #pragma once
 
 #include <cstdint>
+#include <cstring>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "raster/limits.h"
 #include "raster/state.h"
@@ -21,6 +26,7 @@ namespace sgl {
 /// and w. outcode relies on that.
 struct ClipPlanes {
     static constexpr int Count = 7;  // near, far, w, left, right, bottom, top
+    static constexpr int WPlane = 2;  ///< w >= MinClipW
     double plane[Count][4];
     double offset[Count];
     /// outcode's coefficients in pairs (filled by forViewport): {near, far} z and w, {left,
@@ -31,11 +37,53 @@ struct ClipPlanes {
     static ClipPlanes forViewport(const Viewport& vp, ClipDepth depth);
     /// Bit p set when `pos` is outside plane p (NaN distances count as outside): the test
     /// dot(plane, pos) + offset >= 0, evaluated with only the non-zero terms when every
-    /// component is finite (see clipper.cpp), in full otherwise.
+    /// component is finite (see below), in full otherwise.
     uint32_t outcode(const float* pos) const;
     /// The same test, always with the full dot products (the reference for outcode).
     uint32_t outcodeFull(const float* pos) const;
 };
+
+// Once per shaded vertex (issue #5: the full form was ~120 instructions a vertex, a tenth of
+// the 1M-triangle sphere's vertex work); inline, so the loop over the vertices keeps the
+// coefficients in registers. For finite components the terms whose coefficient is 0
+// (forViewport, above) are each +-0: adding one to a non-zero sum leaves it
+// unchanged, and a sum of zeros is a zero, which the test (>= 0) takes as inside whatever its
+// sign; the coefficients are finite and the components below 2^128, so no product overflows
+// and none is NaN. So the two non-zero terms, summed in the full form's order, give the same
+// bits. A component that is infinite or NaN makes 0 * it NaN in the full form, so it goes
+// there.
+inline uint32_t ClipPlanes::outcode(const float* pos) const {
+    uint32_t bits[4];
+    std::memcpy(bits, pos, sizeof bits);
+    // An IEEE float is infinite or NaN exactly when its exponent bits are all ones.
+    const bool finite =
+        ((bits[0] & 0x7f800000u) != 0x7f800000u) & ((bits[1] & 0x7f800000u) != 0x7f800000u) &
+        ((bits[2] & 0x7f800000u) != 0x7f800000u) & ((bits[3] & 0x7f800000u) != 0x7f800000u);
+    if (!finite) return outcodeFull(pos);
+    const double x = pos[0], y = pos[1], z = pos[2], w = pos[3];
+    // The planes in pairs, two lanes of the same operations (so the same bits) as one at a time:
+    // {near, far} = c z + d w, {left, right} = c x + d w, {bottom, top} = c y + d w.
+    using D2 = double __attribute__((vector_size(16)));
+    using M2 = int64_t __attribute__((vector_size(16)));
+    D2 c[6];
+    std::memcpy(c, pairs, sizeof c);
+    const D2 W = {w, w};
+    const D2 nearFar = c[0] * D2{z, z} + c[1] * W;
+    const D2 leftRight = c[2] * D2{x, x} + c[3] * W;
+    const D2 bottomTop = c[4] * D2{y, y} + c[5] * W;
+    const double wPlane = plane[WPlane][3] * w + offset[WPlane];
+    // A lane is outside when !(d >= 0) (NaN included): the two bits of the lanes not inside.
+    auto outside = [](D2 d) {
+        const M2 in = d >= 0.0;
+#if defined(__SSE2__)
+        return uint32_t(_mm_movemask_pd(__m128d(in))) ^ 3u;
+#else
+        return uint32_t(in[0] == 0) | uint32_t(in[1] == 0) << 1;
+#endif
+    };
+    return outside(nearFar) | uint32_t(!(wPlane >= 0.0)) << WPlane | outside(leftRight) << 3 |
+           outside(bottomTop) << 5;
+}
 
 /// A clipped polygon: up to MaxClippedVertices vertex pointers in ShadedVertices layout
 /// (x, y, z, w, point size, varyings). Pointers either alias the input vertices or point at

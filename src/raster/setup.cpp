@@ -28,12 +28,6 @@ WindowTransform WindowTransform::from(const Viewport& vp, ClipDepth depth) {
     return t;
 }
 
-WindowVertex WindowTransform::apply(const float* clip) const {
-    const double invW = 1.0 / double(clip[3]);
-    return {double(clip[0]) * invW * scaleX + offsetX, double(clip[1]) * invW * scaleY + offsetY,
-            double(clip[2]) * invW * scaleZ + offsetZ, float(invW)};
-}
-
 bool setupTriangle(const WindowVertex* const (&w)[3], const float* const (&vertex)[3],
                    const float* provoking, const PixelRect& clip, TriangleSetup& t, bool& ccw,
                    SetupFor purpose, bool inGuardBand) {

@@ -29,7 +29,14 @@ struct WindowTransform {
     double scaleX, offsetX, scaleY, offsetY, scaleZ, offsetZ;
 
     static WindowTransform from(const Viewport& vp, ClipDepth depth);
-    WindowVertex apply(const float* clip) const;
+    /// The window coordinates of clip-space position `clip` (x, y, z, w; w != 0). Inline: the
+    /// front end applies it once per shaded vertex.
+    WindowVertex apply(const float* clip) const {
+        const double invW = 1.0 / double(clip[3]);
+        return {double(clip[0]) * invW * scaleX + offsetX,
+                double(clip[1]) * invW * scaleY + offsetY,
+                double(clip[2]) * invW * scaleZ + offsetZ, float(invW)};
+    }
 };
 
 /// Inclusive pixel rectangle [x0, x1] x [y0, y1].
