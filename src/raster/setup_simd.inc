@@ -141,11 +141,10 @@ __attribute__((flatten)) int setupTriangleBatch(const TriangleBatch& in, const P
     static_assert(offsetof(TriangleSetup, b) == offsetof(TriangleSetup, a) + 12);
     static_assert(sizeof(PixelRect) == 16);
     const auto transpose = [](I4 r0, I4 r1, I4 r2, I4 r3, int32_t (&rows)[4][4]) {
-        F4 in4[4] = {bitcast<float>(r0), bitcast<float>(r1), bitcast<float>(r2),
-                     bitcast<float>(r3)};
-        F4 t4[4];
+        const I4 in4[4] = {r0, r1, r2, r3};
+        I4 t4[4];
         transpose4(in4, t4);
-        for (int l = 0; l < 4; ++l) bitcast<int32_t>(t4[l]).store(rows[l]);
+        for (int l = 0; l < 4; ++l) t4[l].store(rows[l]);
     };
     alignas(16) int32_t ab[4][4], b12[4][4], bounds[4][4], Bias[3][4];
     transpose(ai[0], ai[1], ai[2], bi[0], ab);

@@ -341,6 +341,23 @@ SGL_SIMD_INLINE void transpose4(const F4 (&in)[4], F4 (&out)[4]) {
 #endif
 }
 
+/// The same transpose of 32-bit integer lanes (a shuffle of bits: exact for any values).
+SGL_SIMD_INLINE void transpose4(const I4 (&in)[4], I4 (&out)[4]) {
+#if SGL_SIMD_SCALAR
+    for (int i = 0; i < 4; ++i)
+        for (int k = 0; k < 4; ++k) out[i].v[k] = in[k].v[i];
+#else
+    const I4::Raw t0 = __builtin_shufflevector(in[0].v, in[1].v, 0, 4, 1, 5);
+    const I4::Raw t1 = __builtin_shufflevector(in[0].v, in[1].v, 2, 6, 3, 7);
+    const I4::Raw t2 = __builtin_shufflevector(in[2].v, in[3].v, 0, 4, 1, 5);
+    const I4::Raw t3 = __builtin_shufflevector(in[2].v, in[3].v, 2, 6, 3, 7);
+    out[0].v = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
+    out[1].v = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+    out[2].v = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+    out[3].v = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
+#endif
+}
+
 /// Eight 32-bit integer lanes, for integer work that any lane width does exactly (the
 /// small-triangle coverage test of raster/tile_rasterizer_simd.inc): 256-bit vectors where the
 /// build has them, two 128-bit halves in the SSE2 build, plain loops in the scalar one. The
