@@ -324,33 +324,20 @@ SGL_SIMD_INLINE F4 roundNonNegative(F4 x) {
 
 /// 4x4 transpose: out[i] holds lane i of in[0..3] (SoA channels to AoS lanes, e.g. a quad's
 /// r, g, b, a vectors to its four RGBA colours, written as whole vectors so that a later wide
-/// load of a colour is not a stall on four narrow stores).
-SGL_SIMD_INLINE void transpose4(const F4 (&in)[4], F4 (&out)[4]) {
+/// load of a colour is not a stall on four narrow stores). For 32-bit lanes of any type: a
+/// shuffle moves bits, so integer lanes come through exactly.
+template <class T>
+SGL_SIMD_INLINE void transpose4(const Lanes<T> (&in)[4], Lanes<T> (&out)[4]) {
+    static_assert(sizeof(T) == 4);
 #if SGL_SIMD_SCALAR
     for (int i = 0; i < 4; ++i)
         for (int k = 0; k < 4; ++k) out[i].v[k] = in[k].v[i];
 #else
-    const F4::Raw t0 = __builtin_shufflevector(in[0].v, in[1].v, 0, 4, 1, 5);
-    const F4::Raw t1 = __builtin_shufflevector(in[0].v, in[1].v, 2, 6, 3, 7);
-    const F4::Raw t2 = __builtin_shufflevector(in[2].v, in[3].v, 0, 4, 1, 5);
-    const F4::Raw t3 = __builtin_shufflevector(in[2].v, in[3].v, 2, 6, 3, 7);
-    out[0].v = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
-    out[1].v = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
-    out[2].v = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
-    out[3].v = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
-#endif
-}
-
-/// The same transpose of 32-bit integer lanes (a shuffle of bits: exact for any values).
-SGL_SIMD_INLINE void transpose4(const I4 (&in)[4], I4 (&out)[4]) {
-#if SGL_SIMD_SCALAR
-    for (int i = 0; i < 4; ++i)
-        for (int k = 0; k < 4; ++k) out[i].v[k] = in[k].v[i];
-#else
-    const I4::Raw t0 = __builtin_shufflevector(in[0].v, in[1].v, 0, 4, 1, 5);
-    const I4::Raw t1 = __builtin_shufflevector(in[0].v, in[1].v, 2, 6, 3, 7);
-    const I4::Raw t2 = __builtin_shufflevector(in[2].v, in[3].v, 0, 4, 1, 5);
-    const I4::Raw t3 = __builtin_shufflevector(in[2].v, in[3].v, 2, 6, 3, 7);
+    using Raw = typename Lanes<T>::Raw;
+    const Raw t0 = __builtin_shufflevector(in[0].v, in[1].v, 0, 4, 1, 5);
+    const Raw t1 = __builtin_shufflevector(in[0].v, in[1].v, 2, 6, 3, 7);
+    const Raw t2 = __builtin_shufflevector(in[2].v, in[3].v, 0, 4, 1, 5);
+    const Raw t3 = __builtin_shufflevector(in[2].v, in[3].v, 2, 6, 3, 7);
     out[0].v = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
     out[1].v = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
     out[2].v = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
