@@ -231,12 +231,20 @@ class Context {
     void pushClientAttrib(GLbitfield mask);
     void popClientAttrib();
 
-    /// The image is complete in the target's memory after either (a clear not followed by a
-    /// draw is applied here).
-    void flush() { resolveClears(); }
-    void finish() { resolveClears(); }
+    /// The image is complete in the target's memory after either (a colour clear not
+    /// followed by a draw is applied here). A deferred depth clear stays deferred where no
+    /// draw touched it: every reader of depth goes through framebuffer(), which applies it,
+    /// unless the depth buffer's memory was handed out (exposeDepth), when it is applied too.
+    void flush() { depthExposed_ ? resolveClears() : resolveColorClears(); }
+    void finish() { flush(); }
+    /// The caller holds a pointer into the depth keys (OSMesaGetDepthBuffer): from now on
+    /// glFlush and glFinish leave no depth clear deferred.
+    void exposeDepth() { depthExposed_ = true; }
     void resolveClears() {
         if (fb_) renderer_.resolveClears(*fb_);
+    }
+    void resolveColorClears() {
+        if (fb_) renderer_.resolveColorClears(*fb_);
     }
 
     // Queries (queries.cpp). @see GL 1.5 §6.1
@@ -301,6 +309,7 @@ class Context {
     void executeList(GLuint list);
 
     std::optional<Framebuffer> fb_;
+    bool depthExposed_ = false;  ///< exposeDepth()
     Renderer renderer_;
     GLenum error_ = GL_NO_ERROR;
 

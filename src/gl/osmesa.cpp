@@ -592,6 +592,7 @@ GLboolean GLAPIENTRY OSMesaGetDepthBuffer(OSMesaContext c, GLint* width, GLint* 
     if (!c || !c->buffer || c->depth == DepthFormat::None) return GL_FALSE;
     sgl::Framebuffer* fb = c->gl.framebuffer();
     if (!fb) return GL_FALSE;
+    c->gl.exposeDepth();  // a live pointer: glFinish must leave its keys complete
     // Mesa's layout: unsigned integers, row 0 at the bottom (whatever OSMESA_Y_UP says),
     // `width` values a row. D24's keys are already that (z in the low 24 bits of 32, the
     // stencil bits 0) and are returned live; D16 and D32F are copied at this call, into

@@ -138,8 +138,33 @@ void Framebuffer::applyPendingColor(const Rect& area) {
         fillColor(overlap(area, pendingColor_.rect), pendingColor_.packed, pendingColor_.mask);
 }
 
+int Framebuffer::tilesX() const { return (width_ + TileSize - 1) >> TileSizeLog2; }
+
+bool Framebuffer::depthPendingAt(int x, int y) const {
+    const Rect& r = pendingDepth_.rect;
+    if (x < r.x || y < r.y || x >= r.x + r.width || y >= r.y + r.height) return false;
+    return !pendingDepth_
+                .applied[size_t(y >> TileSizeLog2) * size_t(tilesX()) + size_t(x >> TileSizeLog2)];
+}
+
 void Framebuffer::applyPendingDepth(const Rect& area) {
-    if (pendingDepth_.on) fillDepth(overlap(area, pendingDepth_.rect), pendingDepth_.key);
+    if (!pendingDepth_.on) return;
+    // Whole tiles, each once: a tile's flag says all of its part of the clear is done, so a
+    // later draw's depth writes there are never cleared again.
+    const Rect a = overlap(area, Rect{0, 0, width_, height_});
+    if (a.width == 0 || a.height == 0) return;
+    const int tx0 = a.x >> TileSizeLog2, tx1 = (a.x + a.width - 1) >> TileSizeLog2;
+    const int ty0 = a.y >> TileSizeLog2, ty1 = (a.y + a.height - 1) >> TileSizeLog2;
+    const size_t tiles = size_t(tilesX());
+    for (int ty = ty0; ty <= ty1; ++ty)
+        for (int tx = tx0; tx <= tx1; ++tx) {
+            uint8_t& done = pendingDepth_.applied[size_t(ty) * tiles + size_t(tx)];
+            if (done) continue;
+            done = 1;
+            const Rect tile{tx * TileSize, ty * TileSize, TileSize, TileSize};
+            fillDepth(overlap(overlap(tile, Rect{0, 0, width_, height_}), pendingDepth_.rect),
+                      pendingDepth_.key);
+        }
 }
 
 void Framebuffer::clearColor(vec4 rgba, const Rect* scissor, const bool* mask) {
@@ -174,6 +199,9 @@ void Framebuffer::deferClearDepth(double z, const Rect* scissor) {
     pendingDepth_.on = r.width > 0 && r.height > 0;
     pendingDepth_.rect = r;
     pendingDepth_.key = depthToKey(depthFormat_, z);
+    // No tile has it yet (the same size every frame: no allocation after the first).
+    pendingDepth_.applied.assign(
+        size_t(tilesX()) * size_t((height_ + TileSize - 1) >> TileSizeLog2), 0);
 }
 
 void Framebuffer::applyPendingClears(const Rect& area) {

@@ -42,11 +42,16 @@ public:
         const int row = yUp_ ? y : height_ - 1 - y;
         return colorBase_ + ptrdiff_t(row) * rowBytes_;
     }
-    /// Stored depth keys (depth_format.h), width * height, row 0 at the bottom.
+    /// Stored depth keys (depth_format.h), width * height, row 0 at the bottom. Tiles of a
+    /// deferred depth clear not yet applied hold old keys: resolveClears() first (below).
     uint32_t* depthKeys() { return depth_.data(); }
     const uint32_t* depthKeys() const { return depth_.data(); }
-    uint32_t depthKey(int x, int y) const { return depth_[size_t(y) * size_t(width_) + size_t(x)]; }
-    /// Window depth at (x, y) in [0, 1]; 0 without a depth buffer.
+    /// The depth key at (x, y), a deferred depth clear's where it is not yet applied.
+    uint32_t depthKey(int x, int y) const {
+        if (pendingDepth_.on && depthPendingAt(x, y)) return pendingDepth_.key;
+        return depth_[size_t(y) * size_t(width_) + size_t(x)];
+    }
+    /// Window depth at (x, y) in [0, 1] (as depthKey); 0 without a depth buffer.
     double depth(int x, int y) const;
 
     /// glClear of the colour buffer: within `scissor` if given, per-channel `mask`. Done now
@@ -56,18 +61,29 @@ public:
     void clearDepth(double z, const Rect* scissor = nullptr);
 
     /// Fast clears (issue #5): the clears above, recorded instead of done. Renderer::draw
-    /// applies them tile by tile, on its threads, just before each tile is rasterized (so the
-    /// tile is cleared while in cache, and the separate pass over the buffer goes), and
-    /// Renderer::resolveClears without a draw. Until then the pixels read through color(),
-    /// colorRow(), depthKeys() and readColor() are the old ones: call resolveClears() (or
-    /// the renderer's) before reading them. A second deferred clear of a buffer replaces the
+    /// applies them tile by tile (TileSize tiles of limits.h), on its threads, just before
+    /// each tile is rasterized (so the tile is cleared while in cache, and the separate pass
+    /// over the buffer goes), and Renderer::resolveClears without a draw. A draw applies the
+    /// colour clear to every tile, since the image is the caller's, but the depth clear only
+    /// to the tiles it rasterizes: the depth of the others stays deferred, tile by tile,
+    /// until a later draw touches them or resolveClears (on a 1920x1080 frame of the bench's
+    /// bunny, 387 of the 510 tiles and 6.3 MB of depth writes). Until applied, the
+    /// pixels read through color(), colorRow(), depthKeys() and readColor() are the old ones
+    /// (depthKey() and depth() give the deferred value): call resolveClears() (or the
+    /// renderer's) before reading them. A second deferred clear of a buffer replaces the
     /// first when it covers it with every channel, or else applies the first now.
     void deferClearColor(vec4 rgba, const Rect* scissor = nullptr, const bool* mask = nullptr);
     void deferClearDepth(double z, const Rect* scissor = nullptr);
     bool clearPending() const { return pendingColor_.on || pendingDepth_.on; }
-    /// The deferred clears' pixels within `area` (window pixels), only; they stay deferred.
-    /// Writes only pixels, so threads may apply disjoint areas at once.
+    bool colorClearPending() const { return pendingColor_.on; }
+    /// The deferred clears' pixels within `area` (window pixels; for depth, rounded out to
+    /// whole tiles, each applied once); they stay deferred. Writes only pixels and the tiles'
+    /// own flags, so threads may apply disjoint tile-aligned areas at once.
     void applyPendingClears(const Rect& area);
+    /// The deferred colour clear only, likewise.
+    void applyPendingColorClear(const Rect& area) { applyPendingColor(area); }
+    /// Ends the deferred colour clear, once every pixel has been applied.
+    void pendingColorApplied() { pendingColor_.on = false; }
     /// Ends the deferred clears, once every pixel has been applied (applyPendingClears).
     void pendingClearsApplied() { pendingColor_.on = pendingDepth_.on = false; }
     /// Applies the deferred clears now, on this thread.
@@ -100,7 +116,14 @@ private:
         bool on = false;
         Rect rect;
         uint32_t key = 0;
+        /// Per TileSize tile, row by row: 1 once the clear has been applied to the tile.
+        /// Bytes, so that threads applying different tiles write different objects.
+        std::vector<uint8_t> applied;
     };
+    int tilesX() const;
+    /// True when (x, y), inside the buffer, lies in the deferred depth clear's rectangle and
+    /// in a tile it has not been applied to.
+    bool depthPendingAt(int x, int y) const;
 
     int width_ = 0, height_ = 0;
     DepthFormat depthFormat_ = DepthFormat::None;

@@ -81,21 +81,29 @@ Result<DrawStats> Renderer::draw(Framebuffer& fb, const PipelineState& state,
                                  const Program& program, const VertexAttribs& attribs,
                                  const DrawCall& call) {
     Result<DrawStats> r = drawPrimitives(fb, state, program, attribs, call);
-    // A draw that rasterized applied them with its first batch's tiles; one that returned
-    // before (nothing to draw, or an Error) applies them here.
-    resolveClears(fb);
+    // A draw that rasterized applied the colour clear with its first batch's tiles; one that
+    // returned before (nothing to draw, or an Error) applies it here. The depth clear of
+    // tiles it did not rasterize stays deferred (Framebuffer::deferClearDepth).
+    resolveColorClears(fb);
     return r;
 }
 
-void Renderer::resolveClears(Framebuffer& fb) {
-    if (!fb.clearPending()) return;
+void Renderer::resolveClears(Framebuffer& fb, bool depthToo) {
+    if (depthToo ? !fb.clearPending() : !fb.colorClearPending()) return;
     ThreadPool& pool = pool_ ? *pool_ : ThreadPool::shared();
     const uint32_t bands = uint32_t((fb.height() + TileSize - 1) / TileSize);
     pool.parallelFor(bands, [&](uint32_t i) {
-        const int y = int(i) * TileSize;
-        fb.applyPendingClears(Rect{0, y, fb.width(), std::min(TileSize, fb.height() - y)});
+        const int y = int(i) * TileSize;  // whole tile rows: each tile applied by one thread
+        const Rect band{0, y, fb.width(), std::min(TileSize, fb.height() - y)};
+        if (depthToo)
+            fb.applyPendingClears(band);
+        else
+            fb.applyPendingColorClear(band);
     });
-    fb.pendingClearsApplied();
+    if (depthToo)
+        fb.pendingClearsApplied();
+    else
+        fb.pendingColorApplied();
 }
 
 Result<DrawStats> Renderer::drawPrimitives(Framebuffer& fb, const PipelineState& state,
@@ -659,10 +667,15 @@ void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool read
         // a 1920-pixel buffer is four lines of colour and four of depth, 7.5 KiB apart).
         if (any) prefetchTile(fb, rect);
         // A deferred clear: the tile's pixels are written here, on this thread, and stay in
-        // cache for its primitives.
-        if (clearFirst)
-            fb.applyPendingClears(
-                Rect{rect.x0, rect.y0, rect.x1 - rect.x0 + 1, rect.y1 - rect.y0 + 1});
+        // cache for its primitives. The depth of a tile without any stays deferred (the
+        // Framebuffer's fast clears); its colour is the caller's image and is written.
+        const Rect area{rect.x0, rect.y0, rect.x1 - rect.x0 + 1, rect.y1 - rect.y0 + 1};
+        if (clearFirst) {
+            if (any)
+                fb.applyPendingClears(area);
+            else
+                fb.applyPendingColorClear(area);
+        }
         if (!any) return;
         uint64_t written = 0;
         // Coarse depth rejection (issue #5): the tile's keys were all at most `bound` when its
@@ -720,7 +733,7 @@ void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool read
         fragments.fetch_add(written, std::memory_order_relaxed);
         if (hidden) hiddenInTile.fetch_add(hidden, std::memory_order_relaxed);
     });
-    if (clearFirst) fb.pendingClearsApplied();
+    if (clearFirst) fb.pendingColorApplied();
     stats.fragments += fragments.load();
     stats.hiddenInTile += hiddenInTile.load();
     for (uint32_t ci = 0; ci < n; ++ci) {

@@ -62,13 +62,17 @@ public:
   /// gl_Position are dropped and counted, and a program that never writes gl_Position
   /// gives an Error after the rest of the draw is done. Clears deferred on `fb`
   /// (Framebuffer::deferClearColor) are applied first, tile by tile as the tiles are
-  /// rasterized, and none is left when draw returns, whatever it returns.
+  /// rasterized. When draw returns, whatever it returns, no colour clear is left, so the
+  /// image is complete; the depth clear of the tiles the draw did not touch stays deferred
+  /// (Framebuffer::depthKey sees it; resolveClears applies it).
   Result<DrawStats> draw(Framebuffer& fb, const PipelineState& state, const Program& program,
                          const VertexAttribs& attribs, const DrawCall& call);
 
-  /// Applies the clears deferred on `fb`, in bands of tiles on the pool's threads: softgl's
-  /// glFinish for a frame that was cleared and not drawn into.
-  void resolveClears(Framebuffer& fb);
+  /// Applies the clears deferred on `fb`, in bands of tiles on the pool's threads; with
+  /// `depthToo` false, only the colour clear (softgl's glFinish: the image is complete, and
+  /// only a reader of depth needs the rest).
+  void resolveClears(Framebuffer& fb, bool depthToo = true);
+  void resolveColorClears(Framebuffer& fb) { resolveClears(fb, false); }
 
   /// The threads that rasterize tiles: `pool`, or ThreadPool::shared() when null (the
   /// default). Images are identical for every pool size.

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <latch>
@@ -207,6 +208,58 @@ TEST(OSMesaGetDepthBuffer, ValuesAndRowOrder) {
             }
         }
     }
+}
+
+/// A frame of a w x h buffer (several tiles): colour and depth cleared (depth to 0.5), then
+/// a depth-tested quad over window pixels [0, 10) x [0, 10) at window z 0.25, then glFinish.
+/// The depth of the tiles the quad misses is left to the deferred clear.
+void drawCorner(int w, int h) {
+    glClearDepth(0.5);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    const float x1 = -1.0f + 20.0f / float(w), y1 = -1.0f + 20.0f / float(h);
+    glBegin(GL_QUADS);
+    glVertex3f(-1, -1, -0.5f), glVertex3f(x1, -1, -0.5f), glVertex3f(x1, y1, -0.5f);
+    glVertex3f(-1, y1, -0.5f);
+    glEnd();
+    glDisable(GL_DEPTH_TEST);
+    glFinish();
+}
+
+TEST(OSMesaGetDepthBuffer, StaysLiveThroughLaterFrames) {
+    // The pointer is taken before a frame whose draw touches one tile: after glFinish every
+    // key in it is that frame's, including those of tiles only the clear reached.
+    constexpr int W = 200, H = 80;
+    Bound b(W, H, 24);
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glFinish();
+    GLint w, h, bpv;
+    void* p = nullptr;
+    ASSERT_EQ(OSMesaGetDepthBuffer(b.ctx, &w, &h, &bpv, &p), GL_TRUE);
+    drawCorner(W, H);
+    const uint32_t quarter = 4194304u, half = uint32_t(std::nearbyint(0.5 * 16777215.0));
+    const auto* keys = static_cast<const uint32_t*>(p);
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x)
+            ASSERT_EQ(keys[size_t(y) * W + size_t(x)], x < 10 && y < 10 ? quarter : half)
+                << x << "," << y;
+}
+
+TEST(OSMesaGetDepthBuffer, ReadPixelsSeesTheClearOfTilesNoDrawTouched) {
+    constexpr int W = 200, H = 80;
+    Bound b(W, H, 24);
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glFinish();
+    drawCorner(W, H);
+    std::vector<GLfloat> z(size_t(W) * H, -1.0f);
+    glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_FLOAT, z.data());
+    ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR));
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x)
+            ASSERT_NEAR(z[size_t(y) * W + size_t(x)], x < 10 && y < 10 ? 0.25 : 0.5, 1e-7)
+                << x << "," << y;
 }
 
 TEST(OSMesaGetDepthBuffer, NoDepthBufferOrBadInput) {

@@ -2,9 +2,12 @@
 // Fast clears (issue #5): a clear deferred on the framebuffer (Framebuffer::deferClearColor,
 // deferClearDepth) and applied by the next draw, tile by tile, gives the colour and depth
 // buffers of the same clear done at once, for every thread count; it stays deferred until a
-// draw or resolveClears applies it; and a draw applies it whatever it returns.
+// draw or resolveClears applies it; a draw applies the colour clear whatever it returns; and
+// the depth clear of the tiles a draw does not rasterize stays deferred (depthKey gives it)
+// until a later draw touches them or resolveClears.
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <functional>
 #include <random>
 
@@ -22,6 +25,8 @@ struct Buffers {
     bool operator==(const Buffers&) const = default;
 };
 
+// The pixels as the framebuffer's readers see them: depth through depthKey, which gives a
+// deferred depth clear's key where it is not yet applied.
 Buffers read(const Framebuffer& fb) {
     Buffers b;
     for (int y = 0; y < fb.height(); ++y)
@@ -31,6 +36,11 @@ Buffers read(const Framebuffer& fb) {
             b.depth.push_back(fb.depthKey(x, y));
         }
     return b;
+}
+
+// The depth keys in memory (depthKeys()), as written so far.
+std::vector<uint32_t> storedDepth(const Framebuffer& fb) {
+    return {fb.depthKeys(), fb.depthKeys() + size_t(fb.width()) * size_t(fb.height())};
 }
 
 // A framebuffer with distinct content in every pixel, so that a clear applied to the wrong
@@ -91,8 +101,13 @@ Buffers run(const Scene& scene, const Clears& how, int threads) {
     r.setThreadPool(&pool);
     Framebuffer fb = noisyBuffer();
     scene(r, fb, how);
+    EXPECT_FALSE(fb.colorClearPending());
+    const Buffers seen = read(fb);
+    // What is still deferred is depth, and applying it gives in memory what depthKey gave.
+    r.resolveClears(fb);
     EXPECT_FALSE(fb.clearPending());
-    return read(fb);
+    EXPECT_EQ(storedDepth(fb), seen.depth);
+    return seen;
 }
 
 TEST(FastClear, DeferredClearsGiveThePixelsOfClearsDoneAtOnce) {
@@ -148,6 +163,28 @@ TEST(FastClear, DeferredClearsGiveThePixelsOfClearsDoneAtOnce) {
              c.color(fb, vec4(0.3f), &band, redAlpha);
              drawScene(r, fb, 300, false, 8);
          }},
+        {"a scissored draw, then one over every tile",
+         [](Renderer& r, Framebuffer& fb, const Clears& c) {
+             c.color(fb, vec4(0.1f, 0.2f, 0.3f, 1.0f), nullptr, nullptr);
+             c.depth(fb, 0.6, nullptr);
+             drawScene(r, fb, 300, true, 10);
+             drawScene(r, fb, 400, false, 11);
+         }},
+        {"a scissored draw, then clears of part of the buffer, done now or deferred",
+         [&](Renderer& r, Framebuffer& fb, const Clears& c) {
+             c.color(fb, vec4(0.1f, 0.2f, 0.3f, 1.0f), nullptr, nullptr);
+             c.depth(fb, 1.0, nullptr);
+             drawScene(r, fb, 300, true, 12);
+             c.depth(fb, 0.3, &band);  // does not cover the earlier clear: that one goes first
+             drawScene(r, fb, 200, true, 13);
+             fb.clearDepth(0.9, &inner);
+             drawScene(r, fb, 300, false, 14);
+         }},
+        {"a scissored depth clear, then a scissored draw",
+         [&](Renderer& r, Framebuffer& fb, const Clears& c) {
+             c.depth(fb, 0.4, &band);  // tiles partly inside it stay deferred after the draw
+             drawScene(r, fb, 300, true, 15);
+         }},
         {"a clear done now after a deferred one",
          [&](Renderer& r, Framebuffer& fb, const Clears& c) {
              c.color(fb, vec4(1.0f, 1.0f, 0.0f, 1.0f), nullptr, nullptr);
@@ -173,7 +210,11 @@ TEST(FastClear, StaysDeferredUntilADrawOrResolve) {
     fb.deferClearColor(vec4(0.0f, 0.0f, 0.0f, 1.0f));
     fb.deferClearDepth(1.0);
     EXPECT_TRUE(fb.clearPending());
-    EXPECT_EQ(read(fb), before);  // nothing written yet
+    // Nothing written yet.
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x)
+            ASSERT_EQ(0, std::memcmp(fb.color(x, y), &before.color[4 * (size_t(y) * W + x)], 4));
+    EXPECT_EQ(storedDepth(fb), before.depth);
     Renderer r;
     r.resolveClears(fb);
     EXPECT_FALSE(fb.clearPending());
@@ -222,8 +263,77 @@ TEST(FastClear, EveryDrawAppliesThemWhateverItReturns) {
         dc.indexType = c.indexType;
         Renderer r;
         EXPECT_EQ(r.draw(fb, st, prog, harness::makeAttribs(pos), dc).ok(), c.ok) << c.name;
-        EXPECT_FALSE(fb.clearPending()) << c.name;
+        EXPECT_FALSE(fb.colorClearPending()) << c.name;
         EXPECT_TRUE(read(fb) == want) << c.name;
+        r.resolveClears(fb);
+        EXPECT_EQ(storedDepth(fb), want.depth) << c.name;
+    }
+}
+
+TEST(FastClear, DepthOfTilesWithoutPrimitivesStaysDeferred) {
+    // One small triangle in tile (1, 1): every other tile's depth memory keeps its old keys
+    // after the draw, while the colour clear is applied everywhere.
+    for (int threads : {1, 2, 8}) {
+        SCOPED_TRACE(threads);
+        ThreadPool pool(threads);
+        Renderer r;
+        r.setThreadPool(&pool);
+        Framebuffer fb = noisyBuffer();
+        const std::vector<uint32_t> old = storedDepth(fb);
+        fb.deferClearColor(vec4(0.0f, 0.0f, 0.0f, 1.0f));
+        fb.deferClearDepth(1.0);
+        PipelineState st = harness::fullViewport(fb);
+        st.depthTest = true;
+        harness::ClipSpaceProgram prog;
+        // A right triangle at window (80, 80) with legs of 20.25 pixels: no pixel centre on
+        // an edge, those covered are x, y >= 80 with x + y <= 179.
+        const Viewport& vp = st.viewport;
+        const std::vector<vec4> pos = {harness::ndcFromWindow(vp, 80, 80, 0.5),
+                                       harness::ndcFromWindow(vp, 100.25, 80, 0.5),
+                                       harness::ndcFromWindow(vp, 80, 100.25, 0.5)};
+        DrawCall dc;
+        dc.count = 3;
+        ASSERT_TRUE(r.draw(fb, st, prog, harness::makeAttribs(pos), dc).ok());
+        EXPECT_FALSE(fb.colorClearPending());
+        EXPECT_TRUE(fb.clearPending());
+        const uint32_t one = depthToKey(DepthFormat::D24S8, 1.0),
+                       half = depthToKey(DepthFormat::D24S8, 0.5);
+        const std::vector<uint32_t> stored = storedDepth(fb);
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) {
+                const size_t i = size_t(y) * W + size_t(x);
+                const bool inTile = x >> 6 == 1 && y >> 6 == 1;
+                const bool drawn = x >= 80 && y >= 80 && x + y <= 179;
+                ASSERT_EQ(stored[i], drawn ? half : inTile ? one : old[i]) << x << "," << y;
+                ASSERT_EQ(fb.depthKey(x, y), drawn ? half : one) << x << "," << y;
+                ASSERT_EQ(fb.depth(x, y), keyToDepth(DepthFormat::D24S8, drawn ? half : one))
+                    << x << "," << y;
+                const uint8_t black[4] = {0, 0, 0, 255};
+                if (!drawn) ASSERT_EQ(0, std::memcmp(fb.color(x, y), black, 4)) << x << "," << y;
+            }
+        // A later draw into another tile applies the clear there first, and only there.
+        const std::vector<vec4> far = {harness::ndcFromWindow(vp, 200, 10, 0.75),
+                                       harness::ndcFromWindow(vp, 210.25, 10, 0.75),
+                                       harness::ndcFromWindow(vp, 200, 20.25, 0.75)};
+        ASSERT_TRUE(r.draw(fb, st, prog, harness::makeAttribs(far), dc).ok());
+        const std::vector<uint32_t> after = storedDepth(fb);
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) {
+                const size_t i = size_t(y) * W + size_t(x);
+                const bool tile30 = x >> 6 == 3 && y >> 6 == 0;
+                const bool drawn = x >= 200 && y >= 10 && x + y <= 219;
+                if (tile30) {
+                    ASSERT_EQ(after[i], drawn ? depthToKey(DepthFormat::D24S8, 0.75) : one)
+                        << x << "," << y;
+                } else {
+                    ASSERT_EQ(after[i], stored[i]) << x << "," << y;
+                }
+            }
+        r.resolveClears(fb);
+        EXPECT_FALSE(fb.clearPending());
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x)
+                ASSERT_EQ(storedDepth(fb)[size_t(y) * W + size_t(x)], fb.depthKey(x, y));
     }
 }
 
