@@ -210,6 +210,13 @@ TEST(OSMesaGetDepthBuffer, ValuesAndRowOrder) {
     }
 }
 
+/// A frame that only clears depth to 1.0.
+void clearDepthFrame() {
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glFinish();
+}
+
 /// A frame of a w x h buffer (several tiles): colour and depth cleared (depth to 0.5), then
 /// a depth-tested quad over window pixels [0, 10) x [0, 10) at window z 0.25, then glFinish.
 /// The depth of the tiles the quad misses is left to the deferred clear.
@@ -231,9 +238,7 @@ TEST(OSMesaGetDepthBuffer, StaysLiveThroughLaterFrames) {
     // key in it is that frame's, including those of tiles only the clear reached.
     constexpr int W = 200, H = 80;
     Bound b(W, H, 24);
-    glClearDepth(1.0);
-    glClear(GL_DEPTH_BUFFER_BIT);
-    glFinish();
+    clearDepthFrame();
     GLint w, h, bpv;
     void* p = nullptr;
     ASSERT_EQ(OSMesaGetDepthBuffer(b.ctx, &w, &h, &bpv, &p), GL_TRUE);
@@ -249,9 +254,7 @@ TEST(OSMesaGetDepthBuffer, StaysLiveThroughLaterFrames) {
 TEST(OSMesaGetDepthBuffer, ReadPixelsSeesTheClearOfTilesNoDrawTouched) {
     constexpr int W = 200, H = 80;
     Bound b(W, H, 24);
-    glClearDepth(1.0);
-    glClear(GL_DEPTH_BUFFER_BIT);
-    glFinish();
+    clearDepthFrame();
     drawCorner(W, H);
     std::vector<GLfloat> z(size_t(W) * H, -1.0f);
     glReadPixels(0, 0, W, H, GL_DEPTH_COMPONENT, GL_FLOAT, z.data());
