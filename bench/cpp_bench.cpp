@@ -38,13 +38,14 @@ struct Scene {
 
 void frame(int index, void* user) {
     Scene& s = *static_cast<Scene*>(user);
-    // Fast clears: applied by the draw's tiles, or (clear mode) by resolveClears, the frame's
-    // glFinish.
+    // Fast clears: applied by the draw's tiles, or (clear mode) by resolveColorClears, the
+    // frame's glFinish (the GL peer's glFinish does the same: the image is complete, and the
+    // depth clear stays deferred where no draw touched the buffer).
     s.fb->deferClearColor(
         sgl::vec4(bench_clear[0], bench_clear[1], bench_clear[2], bench_clear[3]));
     s.fb->deferClearDepth(1.0);
     if (s.args->mode == MODE_CLEAR) {
-        s.renderer.resolveClears(*s.fb);
+        s.renderer.resolveColorClears(*s.fb);
         return;
     }
     float mv[16];
