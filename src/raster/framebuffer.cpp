@@ -139,6 +139,7 @@ void Framebuffer::applyPendingColor(const Rect& area) {
 }
 
 int Framebuffer::tilesX() const { return (width_ + TileSize - 1) >> TileSizeLog2; }
+int Framebuffer::tilesY() const { return (height_ + TileSize - 1) >> TileSizeLog2; }
 
 bool Framebuffer::depthPendingAt(int x, int y) const {
     const Rect& r = pendingDepth_.rect;
@@ -161,9 +162,9 @@ void Framebuffer::applyPendingDepth(const Rect& area) {
             uint8_t& done = pendingDepth_.applied[size_t(ty) * tiles + size_t(tx)];
             if (done) continue;
             done = 1;
+            // The clear's rectangle lies within the buffer (clearRect), so it clips the tile.
             const Rect tile{tx * TileSize, ty * TileSize, TileSize, TileSize};
-            fillDepth(overlap(overlap(tile, Rect{0, 0, width_, height_}), pendingDepth_.rect),
-                      pendingDepth_.key);
+            fillDepth(overlap(tile, pendingDepth_.rect), pendingDepth_.key);
         }
 }
 
@@ -200,8 +201,7 @@ void Framebuffer::deferClearDepth(double z, const Rect* scissor) {
     pendingDepth_.rect = r;
     pendingDepth_.key = depthToKey(depthFormat_, z);
     // No tile has it yet (the same size every frame: no allocation after the first).
-    pendingDepth_.applied.assign(
-        size_t(tilesX()) * size_t((height_ + TileSize - 1) >> TileSizeLog2), 0);
+    pendingDepth_.applied.assign(size_t(tilesX()) * size_t(tilesY()), 0);
 }
 
 void Framebuffer::applyPendingClears(const Rect& area) {

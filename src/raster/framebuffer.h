@@ -120,7 +120,8 @@ private:
         /// Bytes, so that threads applying different tiles write different objects.
         std::vector<uint8_t> applied;
     };
-    int tilesX() const;
+    int tilesX() const;  ///< TileSize tiles across and up the buffer, the last ones partial
+    int tilesY() const;
     /// True when (x, y), inside the buffer, lies in the deferred depth clear's rectangle and
     /// in a tile it has not been applied to.
     bool depthPendingAt(int x, int y) const;
