@@ -192,7 +192,9 @@ struct VaryingPlan {
 // Each gives the pixels of the general build: they differ only in what is a constant.
 // Direct (known only if Known): 0, a program with fragment(); 1, a DirectColor of constants
 // only (no varying is read, so no interpolation weights either); 2, a DirectColor that copies
-// varyings.
+// varyings; 3 or 4, one whose red, green, blue (and alpha) are varyings 0 .. Direct - 1, all
+// Smooth (a Gouraud colour: GouraudLambertProgram, lit fixed function, glColor arrays), whose
+// vertex values are held in registers with no branch per channel.
 template <bool Known, CompareFunc Func = CompareFunc::Less, DepthFormat Fmt = DepthFormat::D24S8,
           int Direct = 0>
 struct KernelCase {
@@ -201,6 +203,7 @@ struct KernelCase {
     static constexpr DepthFormat fmt = Fmt;
     static constexpr bool direct = Direct != 0;
     static constexpr bool directConstant = Direct == 1;
+    static constexpr int smoothChannels = Direct >= 3 ? Direct : 0;
 };
 
 template <class K>
@@ -267,8 +270,9 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
     // The weights a quad needs: perspective (persp) and screen-space (linear) for varyings,
     // and q = sum l_k / w_k for those and for gl_FragCoord.w; a DirectColor reads no
     // gl_FragCoord, and one of constants no varying.
-    const bool persp = !K::directConstant && ctx.smoothVaryings;
-    const bool linear = !K::directConstant && ctx.linearVaryings;
+    constexpr int smoothChannels = K::smoothChannels;
+    const bool persp = smoothChannels > 0 || (!K::directConstant && ctx.smoothVaryings);
+    const bool linear = smoothChannels == 0 && !K::directConstant && ctx.linearVaryings;
     const bool needQ = persp || (!direct && (readsFragCoord || !fast));
     // Quads for fragment() on the fast path are shaded in batches of up to MaxQuadBatch
     // (Program::fragmentQuads): they are of one triangle, so they do not overlap, and writing
@@ -278,6 +282,10 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
     // draw never does); at a slot's first use in this call its outputs are zeroed and its
     // facing set, as for a fresh quad. Varyings past the layout's count and gl_FragCoord of a
     // program that does not read it are never written here, so they stay zero.
+    // The smooth channels' v0, v1 - v0 and v2 - v0 (VaryingPlan's base, d1 and d2) in lanes,
+    // read at the first quad that passes the depth test as VaryingPlan's are.
+    F4 colorBase[4], colorD1[4], colorD2[4];
+    bool colorReady = false;
     FragmentQuad* const quads = scratch.quads.q;
     int quadsReady = 0;  // quads[0 .. quadsReady) have been set up for this triangle
     struct Pending {
@@ -368,7 +376,20 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
         // (Not needed without smooth varyings or gl_FragCoord: a constant colour.)
         D4 q = D4::splat(0.0);
         if (needQ) q = e0 * invArea2 * w0 + l1 * w1 + l2 * w2;
-        plan.prepareOnce(ctx.layout, t);
+        if constexpr (smoothChannels > 0) {
+            if (!colorReady) {
+                colorReady = true;
+                constexpr int k = ShadedVertices::VaryingOffset;
+                for (int c = 0; c < smoothChannels; ++c) {
+                    const float v0 = t.vertex[0][k + c];
+                    colorBase[c] = F4::splat(v0);
+                    colorD1[c] = F4::splat(t.vertex[1][k + c] - v0);
+                    colorD2[c] = F4::splat(t.vertex[2][k + c] - v0);
+                }
+            }
+        } else {
+            plan.prepareOnce(ctx.layout, t);
+        }
         F4 p1 = F4::splat(0.0f), p2 = p1, s1 = p1, s2 = p1;
         if (persp) {
             p1 = convert<float>(l1 * w1 / q);
@@ -382,7 +403,14 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
         // after fragment() below.
         if (direct) {
             U4 packed = directPacked;
-            if (directCount > 0) {
+            if constexpr (smoothChannels > 0) {
+                // VaryingPlan::value's Smooth expression, channel by channel.
+                F4 ch[4];
+                for (int c = 0; c < 4; ++c)
+                    ch[c] = c < smoothChannels ? colorBase[c] + p1 * colorD1[c] + p2 * colorD2[c]
+                                               : F4::splat(dc.constant[c]);
+                packed = packChannels(ch);
+            } else if (directCount > 0) {
                 F4 ch[4];
                 for (int c = 0; c < 4; ++c)
                     ch[c] = c < directCount ? plan.value(dc.first + c, p1, p2, s1, s2)
@@ -591,6 +619,8 @@ TriangleKernel commonCase(int direct) {
     switch (direct) {
         case 1: return rasterizeTriangleBuild<KernelCase<true, F, D24, 1>>;
         case 2: return rasterizeTriangleBuild<KernelCase<true, F, D24, 2>>;
+        case 3: return rasterizeTriangleBuild<KernelCase<true, F, D24, 3>>;
+        case 4: return rasterizeTriangleBuild<KernelCase<true, F, D24, 4>>;
         default: return rasterizeTriangleBuild<KernelCase<true, F, D24, 0>>;
     }
 }
@@ -602,7 +632,14 @@ TriangleKernel triangleKernel(const FragmentContext& ctx, bool cases) {
                         !ctx.blend && ctx.colorWriteAll &&
                         ctx.framebuffer->depthFormat() == DepthFormat::D24S8;
     if (common) {
-        const int direct = !ctx.direct ? 0 : ctx.directColor.count == 0 ? 1 : 2;
+        const DirectColor& dc = ctx.directColor;
+        int direct = !ctx.direct ? 0 : dc.count == 0 ? 1 : 2;
+        if (direct == 2 && dc.first == 0 && dc.count >= 3) {
+            bool smooth = true;
+            for (int v = 0; v < dc.count; ++v)
+                smooth = smooth && ctx.layout.interpolation[size_t(v)] == Interpolation::Smooth;
+            if (smooth) direct = dc.count;
+        }
         switch (ctx.state->depthFunc) {
             case CompareFunc::Less: return commonCase<CompareFunc::Less>(direct);
             case CompareFunc::LessEqual: return commonCase<CompareFunc::LessEqual>(direct);

@@ -58,6 +58,8 @@ struct Scene {
     bool phong = false;  ///< BlinnPhongProgram (batched fragmentQuads) instead of the probe
     bool lambert = false;  ///< GouraudLambertProgram (a DirectColor: no fragment())
     bool constant = false;  ///< ConstantColorProgram (a DirectColor of constants only)
+    /// VertexColorProgram (a DirectColor of four varyings: smooth, or flat when `flatColor`)
+    bool vertexColor = false, flatColor = false;
     /// Small triangles instead: 1-40 pixels across, many crossing tile edges (the kernel's
     /// 8x8-block path, and the general one past its limits).
     bool small = false;
@@ -141,11 +143,16 @@ Rendered render(const Scene& sc) {
     lambert.light = phong.light;
     ConstantColorProgram constant;
     constant.color = vec4(0.9f, 0.3f, 0.6f, 1.0f);
-    const Program& used = sc.phong      ? static_cast<const Program&>(phong)
-                          : sc.lambert  ? static_cast<const Program&>(lambert)
-                          : sc.constant ? static_cast<const Program&>(constant)
-                                        : prog;
-    const Result<DrawStats> s = r.draw(fb, st, used, harness::makeAttribs(pos, &col), dc);
+    VertexColorProgram vertexColor;
+    vertexColor.flat = sc.flatColor;
+    const Program& used = sc.phong         ? static_cast<const Program&>(phong)
+                          : sc.lambert     ? static_cast<const Program&>(lambert)
+                          : sc.constant    ? static_cast<const Program&>(constant)
+                          : sc.vertexColor ? static_cast<const Program&>(vertexColor)
+                                           : prog;
+    VertexAttribs attribs = harness::makeAttribs(pos, &col);
+    attribs.attrib[attrib::Color] = attribs.attrib[1];  // VertexColorProgram's colours
+    const Result<DrawStats> s = r.draw(fb, st, used, attribs, dc);
     EXPECT_TRUE(s.ok());
     Rendered out;
     if (s.ok()) out.fragments = s->fragments;
@@ -201,12 +208,16 @@ std::vector<Scene> scenes() {
     s = {};
     s.lambert = true;
     v.push_back(s);
-    for (int program = 0; program < 4; ++program) {
+    s = {};
+    s.vertexColor = true;
+    v.push_back(s);
+    for (int program = 0; program < 5; ++program) {
         s = {};
         s.small = true;
         s.phong = program == 1;
         s.lambert = program == 2;
         s.constant = program == 3;
+        s.vertexColor = program == 4;
         v.push_back(s);
     }
     return v;
@@ -242,18 +253,21 @@ TEST_F(SimdBuilds, EveryBuildGivesTheScalarPixels) {
     }
 }
 
-// The probe, Blinn-Phong, Gouraud and constant programs, each with Less and LessEqual: the
-// kernel's common cases.
+// The probe, Blinn-Phong, Gouraud (three smooth colour varyings), constant, smooth vertex
+// colour (four) and flat vertex colour programs, each with Less and LessEqual: the kernel's
+// common cases.
 std::vector<Scene> everyProgram(bool small) {
     std::vector<Scene> v;
     for (CompareFunc c : {CompareFunc::Less, CompareFunc::LessEqual})
-        for (int program = 0; program < 4; ++program) {
+        for (int program = 0; program < 6; ++program) {
             Scene s;
             s.small = small;
             s.func = c;
             s.phong = program == 1;
             s.lambert = program == 2;
             s.constant = program == 3;
+            s.vertexColor = program >= 4;
+            s.flatColor = program == 5;
             v.push_back(s);
         }
     return v;
