@@ -713,15 +713,21 @@ namespace {
 static_assert(sizeof(ImmediateVertex) == 16 * sizeof(float));
 
 uint64_t hashRecord(const ImmediateVertex& v) {
-    // Two independent chains over the record's eight 64-bit words, so the multiplies overlap
-    // (collisions only cost a comparison: equal records are found by sameRecord).
-    uint64_t w[sizeof(ImmediateVertex) / 8];
-    std::memcpy(w, &v, sizeof w);
-    uint64_t h0 = 0x9e3779b97f4a7c15ull, h1 = 0xc2b2ae3d27d4eb4full;
-    for (size_t i = 0; i < std::size(w); i += 2) {
-        h0 = (h0 ^ w[i]) * 0xff51afd7ed558ccdull;
-        h1 = (h1 ^ w[i + 1]) * 0xc4ceb9fe1a85ec53ull;
-    }
+    // The position and the normal (with the edge flag): the words that tell a mesh's vertices
+    // apart. Records equal in them but not in colour or texture coordinates (a texture seam)
+    // share a hash and only cost a comparison more: equal records are found by sameRecord, so
+    // the numbering does not depend on the hash. Two independent chains, so the multiplies
+    // overlap (all eight words cost 40 instructions a record, these four about half).
+    static_assert(offsetof(ImmediateVertex, position) == 0 &&
+                  offsetof(ImmediateVertex, normal) == 32 &&
+                  offsetof(ImmediateVertex, edgeFlag) == 44);
+    uint64_t w[4];
+    std::memcpy(w, reinterpret_cast<const char*>(&v), 16);
+    std::memcpy(w + 2, reinterpret_cast<const char*>(&v) + 32, 16);
+    const uint64_t h0 =
+        ((0x9e3779b97f4a7c15ull ^ w[0]) * 0xff51afd7ed558ccdull ^ w[2]) * 0xc4ceb9fe1a85ec53ull;
+    const uint64_t h1 =
+        ((0xc2b2ae3d27d4eb4full ^ w[1]) * 0xff51afd7ed558ccdull ^ w[3]) * 0xc4ceb9fe1a85ec53ull;
     const uint64_t h = h0 ^ (h1 * 0x9e3779b97f4a7c15ull);
     return h ^ (h >> 29);
 }
