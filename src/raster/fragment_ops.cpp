@@ -22,9 +22,11 @@ FragmentContext FragmentContext::make(const PipelineState& s, const Program& p, 
                c.directColor.first + c.directColor.count <= c.layout.count;
     for (int k = 0; k < 4; ++k)
         c.directPacked |= uint32_t(floatToUnorm8(c.directColor.constant[k])) << (8 * k);
+    c.allSmooth = true;
     for (int v = 0; v < c.layout.count && v < MaxVaryings; ++v) {
         c.smoothVaryings |= c.layout.interpolation[size_t(v)] == Interpolation::Smooth;
         c.linearVaryings |= c.layout.interpolation[size_t(v)] == Interpolation::NoPerspective;
+        c.allSmooth = c.allSmooth && c.layout.interpolation[size_t(v)] == Interpolation::Smooth;
     }
     c.blend = s.blend.enabled;
     c.colorWriteAll = s.colorWrite[0] && s.colorWrite[1] && s.colorWrite[2] && s.colorWrite[3];

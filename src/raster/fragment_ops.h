@@ -49,6 +49,9 @@ struct FragmentContext {
     /// Whether any varying of the layout is Smooth / NoPerspective (the interpolation weights
     /// a triangle needs, known before its vertices are read).
     bool smoothVaryings = false, linearVaryings = false;
+    /// Every varying of the layout Smooth (make(): true when there are none; false, the
+    /// general case, for a context made otherwise).
+    bool allSmooth = false;
     bool blend = false;
     bool colorWriteAll = true;
     bool colorWriteAny = true;

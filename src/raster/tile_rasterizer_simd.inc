@@ -147,11 +147,23 @@ struct VaryingPlan {
     const Interpolation* mode = nullptr;  ///< the layout's, per varying
     float base[MaxVaryings], d1[MaxVaryings], d2[MaxVaryings];
 
-    SGL_SIMD_INLINE void prepareOnce(const VaryingLayout& layout, const TriangleSetup& t) {
+    SGL_SIMD_INLINE void prepareOnce(const FragmentContext& ctx, const TriangleSetup& t) {
         if (ready) return;
         ready = true;
+        const VaryingLayout& layout = ctx.layout;
         count = layout.count;
         mode = layout.interpolation.data();
+        if (ctx.allSmooth) {  // the loop below without its per-varying choices
+            const float *v0 = t.vertex[0] + ShadedVertices::VaryingOffset,
+                        *v1 = t.vertex[1] + ShadedVertices::VaryingOffset,
+                        *v2 = t.vertex[2] + ShadedVertices::VaryingOffset;
+            for (int v = 0; v < count; ++v) {
+                base[v] = v0[v];
+                d1[v] = v1[v] - v0[v];
+                d2[v] = v2[v] - v0[v];
+            }
+            return;
+        }
         for (int v = 0; v < count; ++v) {
             const int k = ShadedVertices::VaryingOffset + v;
             allSmooth = allSmooth && mode[v] == Interpolation::Smooth;
@@ -388,7 +400,7 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
                 }
             }
         } else {
-            plan.prepareOnce(ctx.layout, t);
+            plan.prepareOnce(ctx, t);
         }
         F4 p1 = F4::splat(0.0f), p2 = p1, s1 = p1, s2 = p1;
         if (persp) {
