@@ -186,8 +186,10 @@ struct VaryingPlan {
             r = r + s1 * F4::splat(d1[v]) + s2 * F4::splat(d2[v]);
         return r;
     }
-    SGL_SIMD_INLINE void apply(F4 p1, F4 p2, F4 s1, F4 s2, FragmentQuad& quad) const {
-        if (allSmooth) {
+    // `smooth`: allSmooth is known to be true.
+    SGL_SIMD_INLINE void apply(F4 p1, F4 p2, F4 s1, F4 s2, FragmentQuad& quad,
+                               bool smooth) const {
+        if (smooth || allSmooth) {
             for (int v = 0; v < count; ++v)
                 (F4::splat(base[v]) + p1 * F4::splat(d1[v]) + p2 * F4::splat(d2[v]))
                     .store(quad.varyings[v]);
@@ -206,16 +208,20 @@ struct VaryingPlan {
 // only (no varying is read, so no interpolation weights either); 2, a DirectColor that copies
 // varyings; 3 or 4, one whose red, green, blue (and alpha) are varyings 0 .. Direct - 1, all
 // Smooth (a Gouraud colour: GouraudLambertProgram, lit fixed function, glColor arrays), whose
-// vertex values are held in registers with no branch per channel.
+// vertex values are held in registers with no branch per channel; 5, a program with
+// fragment() whose varyings are all Smooth and which reads no gl_FragCoord (BlinnPhongProgram).
 template <bool Known, CompareFunc Func = CompareFunc::Less, DepthFormat Fmt = DepthFormat::D24S8,
           int Direct = 0>
 struct KernelCase {
     static constexpr bool known = Known;
     static constexpr CompareFunc func = Func;
     static constexpr DepthFormat fmt = Fmt;
-    static constexpr bool direct = Direct != 0;
+    static constexpr bool direct = Direct >= 1 && Direct <= 4;
     static constexpr bool directConstant = Direct == 1;
-    static constexpr int smoothChannels = Direct >= 3 ? Direct : 0;
+    static constexpr int smoothChannels = Direct == 3 || Direct == 4 ? Direct : 0;
+    /// A program with fragment() whose varyings (one or more) are all Smooth and which reads
+    /// no gl_FragCoord.
+    static constexpr bool smoothProgram = Direct == 5;
 };
 
 template <class K>
@@ -240,7 +246,7 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
     // (bytes), so a value read through ctx or rect would be read again after every quad.
     const int rectX0 = rect.x0, rectX1 = rect.x1;
     const U4 directPacked = U4::splat(ctx.directPacked);
-    const bool readsFragCoord = ctx.readsFragCoord;
+    const bool readsFragCoord = !K::smoothProgram && ctx.readsFragCoord;
     const int directCount = K::directConstant ? 0 : dc.count;
 
     // Depth and colour writes of the lanes in `mask`. A quad inside `rect` (`block`: the tile
@@ -283,8 +289,10 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
     // and q = sum l_k / w_k for those and for gl_FragCoord.w; a DirectColor reads no
     // gl_FragCoord, and one of constants no varying.
     constexpr int smoothChannels = K::smoothChannels;
-    const bool persp = smoothChannels > 0 || (!K::directConstant && ctx.smoothVaryings);
-    const bool linear = smoothChannels == 0 && !K::directConstant && ctx.linearVaryings;
+    const bool persp =
+        smoothChannels > 0 || K::smoothProgram || (!K::directConstant && ctx.smoothVaryings);
+    const bool linear = smoothChannels == 0 && !K::smoothProgram && !K::directConstant &&
+                        ctx.linearVaryings;
     const bool needQ = persp || (!direct && (readsFragCoord || !fast));
     // Quads for fragment() on the fast path are shaded in batches of up to MaxQuadBatch
     // (Program::fragmentQuads): they are of one triangle, so they do not overlap, and writing
@@ -446,7 +454,7 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
             ++quadsReady;
         }
         FragmentQuad& quad = quads[slot];
-        plan.apply(p1, p2, s1, s2, quad);
+        plan.apply(p1, p2, s1, s2, quad, K::smoothProgram);
         // gl_FragCoord for programs that read it, and always for processQuad, which
         // presets gl_FragDepth from its z.
         if (readsFragCoord || !fast) {
@@ -633,6 +641,7 @@ TriangleKernel commonCase(int direct) {
         case 2: return rasterizeTriangleBuild<KernelCase<true, F, D24, 2>>;
         case 3: return rasterizeTriangleBuild<KernelCase<true, F, D24, 3>>;
         case 4: return rasterizeTriangleBuild<KernelCase<true, F, D24, 4>>;
+        case 5: return rasterizeTriangleBuild<KernelCase<true, F, D24, 5>>;
         default: return rasterizeTriangleBuild<KernelCase<true, F, D24, 0>>;
     }
 }
@@ -652,6 +661,8 @@ TriangleKernel triangleKernel(const FragmentContext& ctx, bool cases) {
                 smooth = smooth && ctx.layout.interpolation[size_t(v)] == Interpolation::Smooth;
             if (smooth) direct = dc.count;
         }
+        if (direct == 0 && ctx.allSmooth && ctx.layout.count > 0 && !ctx.readsFragCoord)
+            direct = 5;
         switch (ctx.state->depthFunc) {
             case CompareFunc::Less: return commonCase<CompareFunc::Less>(direct);
             case CompareFunc::LessEqual: return commonCase<CompareFunc::LessEqual>(direct);
