@@ -146,8 +146,14 @@ struct VaryingPlan {
     bool allSmooth = true;  ///< every varying Smooth: apply runs without a branch per varying
     const Interpolation* mode = nullptr;  ///< the layout's, per varying
     float base[MaxVaryings], d1[MaxVaryings], d2[MaxVaryings];
+    /// The same values in all four lanes, for apply (`lanes`: filled instead of the floats),
+    /// so that its products take them from memory without a broadcast each.
+    F4 base4[MaxVaryings], d14[MaxVaryings], d24[MaxVaryings];
+    bool lanes = false;
 
-    SGL_SIMD_INLINE void prepareOnce(const FragmentContext& ctx, const TriangleSetup& t) {
+    // `forApply`: apply, not value, reads the plan.
+    SGL_SIMD_INLINE void prepareOnce(const FragmentContext& ctx, const TriangleSetup& t,
+                                     bool forApply) {
         if (ready) return;
         ready = true;
         const VaryingLayout& layout = ctx.layout;
@@ -157,6 +163,16 @@ struct VaryingPlan {
             const float *v0 = t.vertex[0] + ShadedVertices::VaryingOffset,
                         *v1 = t.vertex[1] + ShadedVertices::VaryingOffset,
                         *v2 = t.vertex[2] + ShadedVertices::VaryingOffset;
+            if (forApply) {
+                lanes = true;
+                for (int v = 0; v < count; ++v) {
+                    const float a = v0[v];
+                    base4[v] = F4::splat(a);
+                    d14[v] = F4::splat(v1[v] - a);
+                    d24[v] = F4::splat(v2[v] - a);
+                }
+                return;
+            }
             for (int v = 0; v < count; ++v) {
                 base[v] = v0[v];
                 d1[v] = v1[v] - v0[v];
@@ -186,10 +202,15 @@ struct VaryingPlan {
             r = r + s1 * F4::splat(d1[v]) + s2 * F4::splat(d2[v]);
         return r;
     }
-    // `smooth`: allSmooth is known to be true.
+    // `smooth`: the plan is known to hold lanes (a context whose varyings are all Smooth).
     SGL_SIMD_INLINE void apply(F4 p1, F4 p2, F4 s1, F4 s2, FragmentQuad& quad,
                                bool smooth) const {
-        if (smooth || allSmooth) {
+        if (smooth || lanes) {  // value()'s Smooth expression
+            for (int v = 0; v < count; ++v)
+                (base4[v] + p1 * d14[v] + p2 * d24[v]).store(quad.varyings[v]);
+            return;
+        }
+        if (allSmooth) {
             for (int v = 0; v < count; ++v)
                 (F4::splat(base[v]) + p1 * F4::splat(d1[v]) + p2 * F4::splat(d2[v]))
                     .store(quad.varyings[v]);
@@ -408,7 +429,7 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
                 }
             }
         } else {
-            plan.prepareOnce(ctx, t);
+            plan.prepareOnce(ctx, t, /*forApply=*/!direct);
         }
         F4 p1 = F4::splat(0.0f), p2 = p1, s1 = p1, s2 = p1;
         if (persp) {
