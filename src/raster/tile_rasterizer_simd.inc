@@ -349,14 +349,22 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
     // Returns the lanes written.
     auto shadeBatch = [&]() SGL_SIMD_INLINE_LAMBDA {
         int n = 0;
-        ctx.program->fragmentQuads(quads, batched);
+        // The program's RGBA8 bytes where it gives them (the same as packUnorm8 of its
+        // gl_FragColor), else its colours.
+        alignas(16) uint32_t rgba[MaxQuadBatch][4];
+        const bool bytes = ctx.program->fragmentQuadsRgba8(quads, batched, rgba);
         for (int b = 0; b < batched; ++b) {
             const Pending& pq = pending[b];
             const uint32_t mask = pq.mask & quads[b].mask;  // a shader may only remove coverage
             if (!mask) continue;
-            uint8_t px[16];
-            packUnorm8(quads[b].gl_FragColor, px);
-            const U4 packed = U4::load(reinterpret_cast<const uint32_t*>(px));
+            U4 packed;
+            if (bytes) {
+                packed = U4::load(rgba[b]);
+            } else {
+                uint8_t px[16];
+                packUnorm8(quads[b].gl_FragColor, px);
+                packed = U4::load(reinterpret_cast<const uint32_t*>(px));
+            }
             n += writeQuad(pq.block, mask, pq.keys, pq.stored, pretest, packed, pq.qx, pq.qy,
                            pq.row0, pq.row1, pq.crow0, pq.crow1);
         }

@@ -74,11 +74,14 @@ struct LitVertexInput {
 /// litVertexLanes of the build util/simd_target.h selects (builtin_programs.cpp).
 void litVertices(const LitVertexInput& in, const VertexLaneBatch& batch, int count, VertexOut* out);
 
-// Writes gl_FragColor of quads[0 .. count) as BlinnPhongProgram::fragment does; writes
+// Writes gl_FragColor of quads[0 .. count) as BlinnPhongProgram::fragment does (or, for
+// blinnPhongQuadsRgba8, its RGBA8 bytes as floatToUnorm8 gives them into rgba); writes
 // out[0 .. count) as the `stage` program's vertex() does; writes out[0 .. count)'s
 // gl_Position and primary colour (varyings 0-3) as FixedFunctionProgram::vertex does.
 namespace simd_vector {
 void blinnPhongQuads(const BlinnPhongProgram& p, FragmentQuad* quads, int count);
+void blinnPhongQuadsRgba8(const BlinnPhongProgram& p, FragmentQuad* quads, int count,
+                          uint32_t (*rgba)[4]);
 void vertexLanes(VertexStage stage, const VertexLaneInput& in, const VertexLaneBatch& batch,
                  int count, VertexOut* out);
 void litVertexLanes(const LitVertexInput& in, const VertexLaneBatch& batch, int count,
@@ -86,6 +89,8 @@ void litVertexLanes(const LitVertexInput& in, const VertexLaneBatch& batch, int 
 }  // namespace simd_vector
 namespace simd_avx2 {
 void blinnPhongQuads(const BlinnPhongProgram& p, FragmentQuad* quads, int count);
+void blinnPhongQuadsRgba8(const BlinnPhongProgram& p, FragmentQuad* quads, int count,
+                          uint32_t (*rgba)[4]);
 void vertexLanes(VertexStage stage, const VertexLaneInput& in, const VertexLaneBatch& batch,
                  int count, VertexOut* out);
 void litVertexLanes(const LitVertexInput& in, const VertexLaneBatch& batch, int count,
@@ -93,6 +98,8 @@ void litVertexLanes(const LitVertexInput& in, const VertexLaneBatch& batch, int 
 }  // namespace simd_avx2
 namespace simd_avx512 {
 void blinnPhongQuads(const BlinnPhongProgram& p, FragmentQuad* quads, int count);
+void blinnPhongQuadsRgba8(const BlinnPhongProgram& p, FragmentQuad* quads, int count,
+                          uint32_t (*rgba)[4]);
 void vertexLanes(VertexStage stage, const VertexLaneInput& in, const VertexLaneBatch& batch,
                  int count, VertexOut* out);
 void litVertexLanes(const LitVertexInput& in, const VertexLaneBatch& batch, int count,

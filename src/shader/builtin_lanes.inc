@@ -27,6 +27,7 @@ template <int N>
 struct Wide {
     typedef float F __attribute__((vector_size(4 * N)));
     typedef double D __attribute__((vector_size(8 * N)));
+    typedef int32_t I __attribute__((vector_size(4 * N)));
 };
 
 template <int N>
@@ -157,8 +158,20 @@ SGL_SIMD_INLINE F<4> quadLanes(F<N> x, int j) {
     }
 }
 
+// floatToUnorm8 (raster/framebuffer.h) lane by lane, as integers: 0 for NaN and x <= 0, 255
+// for x >= 1, else nearbyint(x * 255) (0 <= x * 255 < 2^23: adding 2^23 leaves no fraction
+// bits, so the addition rounds to nearest even, and subtracting it back is exact).
 template <int N>
-SGL_SIMD_INLINE void blinnPhong(const BlinnPhongProgram& p, FragmentQuad* quads) {
+SGL_SIMD_INLINE typename Wide<N>::I unorm8(F<N> x) {
+    const F<N> zero = splat<N>(0.0f), one = splat<N>(1.0f), big = splat<N>(8388608.0f);
+    const F<N> c = x > zero ? (x < one ? x : one) : zero;
+    return __builtin_convertvector((c * splat<N>(255.0f) + big) - big, typename Wide<N>::I);
+}
+
+// `bytesOut`: null, gl_FragColor of each quad; else its RGBA8 bytes, lane i at bytesOut[quad][i].
+template <int N>
+SGL_SIMD_INLINE void blinnPhong(const BlinnPhongProgram& p, FragmentQuad* quads,
+                                uint32_t (*bytesOut)[4] = nullptr) {
     const F<N> zero = splat<N>(0.0f);
     const V3<N> pEye{load<N>(quads, 0), load<N>(quads, 1), load<N>(quads, 2)};
     const V3<N> n = safeNormalize<N>({load<N>(quads, 3), load<N>(quads, 4), load<N>(quads, 5)});
@@ -185,6 +198,16 @@ SGL_SIMD_INLINE void blinnPhong(const BlinnPhongProgram& p, FragmentQuad* quads)
     const F<N> ch[3] = {splat<N>(p.ka.x) + splat<N>(p.kd.x) * diffuse + splat<N>(p.ks.x) * sp,
                         splat<N>(p.ka.y) + splat<N>(p.kd.y) * diffuse + splat<N>(p.ks.y) * sp,
                         splat<N>(p.ka.z) + splat<N>(p.kd.z) * diffuse + splat<N>(p.ks.z) * sp};
+    if (bytesOut) {  // alpha 1: byte 255
+        using I = typename Wide<N>::I;
+        const I packed = unorm8<N>(ch[0]) | (unorm8<N>(ch[1]) << 8) | (unorm8<N>(ch[2]) << 16) |
+                         (I{} + int32_t(0xff000000u));
+        for (int j = 0; j < N / 4; ++j) {
+            const F<4> lanes = quadLanes<N>((F<N>)packed, j);  // a bitcast: lanes moved whole
+            std::memcpy(bytesOut[j], &lanes, sizeof lanes);
+        }
+        return;
+    }
     // Each quad's colours as four whole RGBA vectors (a later wide load of a colour is then not
     // a stall on four narrow stores).
     for (int j = 0; j < N / 4; ++j) {
@@ -391,6 +414,18 @@ __attribute__((flatten)) void blinnPhongQuads(const BlinnPhongProgram& p, Fragme
     for (; count >= 2; count -= 2, quads += 2) blinnPhong<8>(p, quads);
 #endif
     for (; count > 0; --count, ++quads) blinnPhong<4>(p, quads);
+}
+
+__attribute__((flatten)) void blinnPhongQuadsRgba8(const BlinnPhongProgram& p,
+                                                  FragmentQuad* quads, int count,
+                                                  uint32_t (*rgba)[4]) {
+#if defined(__AVX512F__)
+    for (; count >= 4; count -= 4, quads += 4, rgba += 4) blinnPhong<16>(p, quads, rgba);
+#endif
+#if defined(__AVX__)
+    for (; count >= 2; count -= 2, quads += 2, rgba += 2) blinnPhong<8>(p, quads, rgba);
+#endif
+    for (; count > 0; --count, ++quads, ++rgba) blinnPhong<4>(p, quads, rgba);
 }
 
 }  // namespace sgl::SGL_SIMD_NS

@@ -201,6 +201,11 @@ void BlinnPhongProgram::fragment(FragmentQuad& quad) const {
 void BlinnPhongProgram::fragmentQuads(FragmentQuad* quads, int count) const {
     selectBuild(SGL_LANE_BUILDS(blinnPhongQuads))(*this, quads, count);
 }
+bool BlinnPhongProgram::fragmentQuadsRgba8(FragmentQuad* quads, int count,
+                                           uint32_t (*rgba)[4]) const {
+    selectBuild(SGL_LANE_BUILDS(blinnPhongQuadsRgba8))(*this, quads, count, rgba);
+    return true;
+}
 
 void DepthViewProgram::vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const {
     out.gl_Position = position(xf, in, index);

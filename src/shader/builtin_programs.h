@@ -111,6 +111,8 @@ public:
     void fragment(FragmentQuad& quad) const override;
     /// Up to four quads in one pass of 16 lanes where the CPU has AVX-512 (builtin_lanes.inc).
     void fragmentQuads(FragmentQuad* quads, int count) const override;
+    /// The same lanes, their colours converted to RGBA8 in the lanes (true).
+    bool fragmentQuadsRgba8(FragmentQuad* quads, int count, uint32_t (*rgba)[4]) const override;
     bool readsFragCoord() const override { return false; }
 };
 

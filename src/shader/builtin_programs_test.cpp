@@ -107,6 +107,7 @@ int countMismatches(float shininess, bool exactLobe, int quads, int* lobeLit, Si
         }
         quad.mask = 0xf;
     }
+    const std::vector<FragmentQuad> unshaded = all;
     for (int q = 0; q < quads; q += batch) {
         const int n = std::min(batch, quads - q);
         if (batch == 1)
@@ -114,6 +115,30 @@ int countMismatches(float shininess, bool exactLobe, int quads, int* lobeLit, Si
         else
             prog.fragmentQuads(&all[size_t(q)], n);
     }
+    // The same batches through fragmentQuadsRgba8: floatToUnorm8 of each colour, as bytes.
+    const auto unorm8 = [](float c) -> uint32_t {
+        if (!(c > 0.0f)) return 0;
+        if (c >= 1.0f) return 255;
+        return uint32_t(std::nearbyint(c * 255.0f));
+    };
+    std::vector<FragmentQuad> bytesShaded = unshaded;
+    std::vector<std::array<uint32_t, 4>> rgba(static_cast<size_t>(quads));
+    for (int q = 0; q < quads; q += batch) {
+        const int n = std::min(batch, quads - q);
+        EXPECT_TRUE(prog.fragmentQuadsRgba8(&bytesShaded[size_t(q)], n,
+                                            reinterpret_cast<uint32_t(*)[4]>(&rgba[size_t(q)])));
+    }
+    int byteMismatches = 0;
+    for (int q = 0; q < quads; ++q)
+        for (int i = 0; i < 4; ++i) {
+            const vec4 c = all[size_t(q)].gl_FragColor[i];
+            const uint32_t want =
+                unorm8(c.x) | unorm8(c.y) << 8 | unorm8(c.z) << 16 | unorm8(c.w) << 24;
+            if (rgba[size_t(q)][size_t(i)] != want || bytesShaded[size_t(q)].mask != 0xf)
+                ++byteMismatches;
+        }
+    EXPECT_EQ(byteMismatches, 0) << "fragmentQuadsRgba8, " << simdTargetName(target) << ", batch "
+                                 << batch;
     int mismatches = 0;
     *lobeLit = 0;
     for (int q = 0; q < quads; ++q)

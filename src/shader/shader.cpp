@@ -14,6 +14,12 @@ void Program::fragmentQuads(FragmentQuad* quads, int count) const {
     for (int i = 0; i < count; ++i) fragment(quads[i]);
 }
 
+bool Program::fragmentQuadsRgba8(FragmentQuad* quads, int count, uint32_t (*rgba)[4]) const {
+    (void)rgba;
+    fragmentQuads(quads, count);
+    return false;
+}
+
 namespace {
 
 int typeSize(AttribType t) {

@@ -159,6 +159,13 @@ public:
     /// (Defined out of line in shader.cpp: an inline definition would be emitted by every SIMD
     /// build of the kernel that calls it; tests/raster/check_kernel_symbols.sh.)
     virtual void fragmentQuads(FragmentQuad* quads, int count) const;
+    /// fragmentQuads for a rasterizer that stores RGBA8 without blending: either shades the
+    /// quads as fragmentQuads does and returns false (the default), or leaves gl_FragColor
+    /// unwritten, sets rgba[q][i] to the bytes of the gl_FragColor fragment() gives lane i
+    /// of quad q (r, g, b, a in bytes 0-3 of the little-endian word, each 0 for NaN and
+    /// c <= 0, 255 for c >= 1, else nearbyint(c * 255): floatToUnorm8 of raster/framebuffer.h)
+    /// and returns true. Either way quads[q].mask is fragment()'s.
+    virtual bool fragmentQuadsRgba8(FragmentQuad* quads, int count, uint32_t (*rgba)[4]) const;
 
     /// True when fragment() writes gl_FragDepth (disables early depth testing).
     virtual bool writesDepth() const { return false; }

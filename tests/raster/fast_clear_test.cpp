@@ -309,7 +309,9 @@ TEST(FastClear, DepthOfTilesWithoutPrimitivesStaysDeferred) {
                 ASSERT_EQ(fb.depth(x, y), keyToDepth(DepthFormat::D24S8, drawn ? half : one))
                     << x << "," << y;
                 const uint8_t black[4] = {0, 0, 0, 255};
-                if (!drawn) ASSERT_EQ(0, std::memcmp(fb.color(x, y), black, 4)) << x << "," << y;
+                if (!drawn) {
+                    ASSERT_EQ(0, std::memcmp(fb.color(x, y), black, 4)) << x << "," << y;
+                }
             }
         // A later draw into another tile applies the clear there first, and only there.
         const std::vector<vec4> far = {harness::ndcFromWindow(vp, 200, 10, 0.75),
