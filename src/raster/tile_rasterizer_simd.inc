@@ -79,10 +79,29 @@ SGL_SIMD_INLINE void packUnorm8(const vec4 (&c)[4], uint8_t (&out)[16]) {
 
 // floatToUnorm8 of four lanes per channel (r, g, b, a), packed per lane as bytes r, g, b, a.
 SGL_SIMD_INLINE U4 packChannels(const F4 (&ch)[4]) {
+#if !SGL_SIMD_SCALAR && defined(__AVX2__)
+    // Two channels per register, the same operations (clamp01's MAXPS then MINPS,
+    // roundNonNegative's two additions, truncation), then each half shifted to its byte.
+    const __m256 zero = _mm256_setzero_ps(), one = _mm256_set1_ps(1.0f),
+                 scale = _mm256_set1_ps(255.0f), big = _mm256_set1_ps(8388608.0f);
+    auto bytes = [&](F4 lo, F4 hi) SGL_SIMD_INLINE_LAMBDA {
+        __m256 x = _mm256_insertf128_ps(_mm256_castps128_ps256((__m128)lo.v), (__m128)hi.v, 1);
+        x = _mm256_mul_ps(_mm256_min_ps(_mm256_max_ps(x, zero), one), scale);
+        return _mm256_cvttps_epi32(_mm256_sub_ps(_mm256_add_ps(x, big), big));
+    };
+    const __m256i u = _mm256_or_si256(
+        _mm256_sllv_epi32(bytes(ch[0], ch[1]), _mm256_setr_epi32(0, 0, 0, 0, 8, 8, 8, 8)),
+        _mm256_sllv_epi32(bytes(ch[2], ch[3]),
+                          _mm256_setr_epi32(16, 16, 16, 16, 24, 24, 24, 24)));
+    U4 r;
+    r.v = (U4::Raw)_mm_or_si128(_mm256_castsi256_si128(u), _mm256_extracti128_si256(u, 1));
+    return r;
+#else
     I4 px = I4::splat(0);
     for (int c = 0; c < 4; ++c)
         px = px | (convert<int32_t>(roundNonNegative(clamp01(ch[c]) * F4::splat(255.0f))) << (8 * c));
     return bitcast<uint32_t>(px);
+#endif
 }
 
 // A quad's four 32-bit values from two rows of two (lanes 0, 1 at r0; 2, 3 at r1), and back.
