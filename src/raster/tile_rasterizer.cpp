@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstring>
 
 #include "raster/limits.h"
 #include "raster/vertex_processor.h"
@@ -21,6 +22,26 @@ int64_t floorDiv(int64_t a, int64_t b) {
     return q;
 }
 int64_t ceilDiv(int64_t a, int64_t b) { return -floorDiv(-a, b); }
+
+// ceilDiv(a, d) for a sequence a, a + step, a + 2 step, ... with d > 0 and |step| <= d, without
+// a division per term: a = q d - r with 0 <= r < d is kept exactly, and each step moves q by
+// at most one either way.
+struct CeilDivSteps {
+    int64_t q, r, d, step;
+    CeilDivSteps(int64_t a, int64_t d_, int64_t step_) : q(ceilDiv(a, d_)), d(d_), step(step_) {
+        r = q * d - a;
+    }
+    void next() {
+        r -= step;  // a + step = q d - (r - step), with -d <= r - step < 2d
+        if (r < 0) {
+            r += d;
+            ++q;
+        } else if (r >= d) {
+            r -= d;
+            --q;
+        }
+    }
+};
 
 // Fills quad.varyings from per-vertex weights: `persp` are perspective-correct weights
 // (sum 1), `linear` screen-space barycentrics; n is 2 for lines, 3 for triangles.
@@ -101,8 +122,12 @@ int shadeSingle(const FragmentContext& ctx, int px, int py, bool frontFacing,
 // derivatives). The line's parameterisation gives the weights.
 template <typename Param>
 int shadeDirect(const FragmentContext& ctx, int px, int py, const LineSetup& l, Param param) {
-    double lin[2], per[2], z, q;
-    param(px, py, lin, per, z, q);
+    const DirectColor& dc = ctx.directColor;
+    // A colour of constants only: no weights, and the bytes are the context's
+    // (directPacked: floatToUnorm8 of the constants, as the loop below would give).
+    const bool constant = dc.count == 0;
+    double lin[2], per[2] = {0.0, 0.0}, z, q = 0.0;
+    param(px, py, lin, per, z, q, /*weights=*/!constant);
     const double depth = clampDepth(z);
     Framebuffer& fb = *ctx.framebuffer;
     const DepthFormat fmt = fb.depthFormat();
@@ -113,7 +138,12 @@ int shadeDirect(const FragmentContext& ctx, int px, int py, const LineSetup& l, 
         stored = fb.depthKeys() + size_t(py) * size_t(fb.width()) + size_t(px);
         if (!compare(ctx.state->depthFunc, key, *stored)) return 0;
     }
-    const DirectColor& dc = ctx.directColor;
+    if (ctx.depthWrite) *stored = key;
+    uint8_t* dst = fb.color(px, py);
+    if (constant) {
+        std::memcpy(dst, &ctx.directPacked, 4);
+        return 1;
+    }
     const float p1 = float(per[1]), s1 = float(lin[1]);
     float c[4] = {dc.constant.x, dc.constant.y, dc.constant.z, dc.constant.w};
     for (int k = 0; k < dc.count; ++k) {
@@ -130,8 +160,6 @@ int shadeDirect(const FragmentContext& ctx, int px, int py, const LineSetup& l, 
                 break;
         }
     }
-    if (ctx.depthWrite) *stored = key;
-    uint8_t* dst = fb.color(px, py);
     for (int k = 0; k < 4; ++k) dst[k] = floatToUnorm8(c[k]);
     return 1;
 }
@@ -150,7 +178,7 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
     // Work in (major, minor) coordinates.
     const int64_t m0 = xMajor ? l.x[0] : l.y[0], n0 = xMajor ? l.y[0] : l.x[0];
     const int64_t dm = xMajor ? dx : dy, dn = xMajor ? dy : dx;
-    const int wi = std::max(1, int(std::lround(l.width)));
+    const int wi = l.width == 1.0f ? 1 : std::max(1, int(std::lround(l.width)));
     const int64_t den = std::abs(dm);
     const int64_t sgn = dm > 0 ? 1 : -1;
     // Major-axis pixel range: centres c with c in [m0, m1) (dm > 0) or (m1, m0] (dm < 0).
@@ -194,7 +222,9 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
     iLo = std::max<int64_t>(iLo, rMajLo);
     iHi = std::min<int64_t>(iHi, rMajHi);
 
-    auto param = [&](int px, int py, double (&lin)[2], double (&per)[2], double& z, double& q) {
+    // `weights`: the perspective weights and q are wanted (not for a constant colour).
+    auto param = [&](int px, int py, double(&lin)[2], double(&per)[2], double& z, double& q,
+                     bool weights = true) {
         // The line parameter t of the pixel centre along the major axis, (c - m0) / dm,
         // unclamped. GL 4.6 (14.2) projects the centre onto the segment instead; the two
         // agree on the line and differ off it (by up to width/2 times the slope), and this
@@ -204,26 +234,30 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
         const double tt = c / double(dm);
         lin[0] = 1.0 - tt;
         lin[1] = tt;
+        z = l.z[0] + lin[1] * (l.z[1] - l.z[0]) + l.depthOffset;  // exact for constant z
+        if (!weights) return;
         const double p0 = lin[0] * double(l.invW[0]), p1 = lin[1] * double(l.invW[1]);
         q = p0 + p1;
         per[0] = p0 / q;
         per[1] = p1 / q;
-        z = l.z[0] + lin[1] * (l.z[1] - l.z[0]) + l.depthOffset;  // exact for constant z
     };
 
     int written = 0;
+    if (iLo > iHi) return 0;
     FragmentQuad quad;
     // A DirectColor program with replace-only fragment operations: the one fragment alone.
     const bool direct = ctx.direct && !ctx.blend && ctx.colorWriteAll && !ctx.writesDepth;
-    for (int64_t i = iLo; i <= iHi; ++i) {
-        // Minor coordinate of the segment at this centre: N = n0 + (c - m0) * dn / dm, kept
-        // as the exact fraction num / den.
-        const int64_t c = i * S + Half;
-        const int64_t num = n0 * den + (c - m0) * dn * sgn;
-        // Rows j whose centre j*S + Half lies in [N - wi*S/2, N + wi*S/2).
-        const int64_t halfW = int64_t(wi) * Half;
-        int64_t jLo = ceilDiv(num - (halfW + Half) * den, S * den);
-        int64_t jHi = ceilDiv(num + (halfW - Half) * den, S * den) - 1;
+    // Minor coordinate of the segment at centre c = i S + Half: N = n0 + (c - m0) dn / dm,
+    // kept as the exact fraction num / den; the rows j whose centre j S + Half lies in
+    // [N - wi S/2, N + wi S/2) run from ceil((num - (halfW + Half) den) / (S den)) to
+    // ceil((num + (halfW - Half) den) / (S den)) - 1. Each step in i adds S dn sgn to num,
+    // at most S den in magnitude (|dn| <= |dm| on the major axis).
+    const int64_t halfW = int64_t(wi) * Half;
+    const int64_t num0 = n0 * den + (iLo * S + Half - m0) * dn * sgn;
+    CeilDivSteps lo(num0 - (halfW + Half) * den, S * den, S * dn * sgn),
+        hi(num0 + (halfW - Half) * den, S * den, S * dn * sgn);
+    for (int64_t i = iLo; i <= iHi; ++i, lo.next(), hi.next()) {
+        int64_t jLo = lo.q, jHi = hi.q - 1;
         if (startInDiamond && i == startMaj && wi == 1) jLo = jHi = startMin;  // the start pixel
         for (int64_t j = std::max<int64_t>(jLo, rMinLo); j <= std::min<int64_t>(jHi, rMinHi); ++j) {
             const int px = int(xMajor ? i : j), py = int(xMajor ? j : i);
@@ -254,7 +288,8 @@ int rasterizePoint(const FragmentContext& ctx, const PointSetup& p, const PixelR
     const int x1 = int(floorDiv(X + int64_t(n - 1) * Half, S));
     const int y0 = int(floorDiv(Y - int64_t(n + 1) * Half, S) + 1);
     const int y1 = int(floorDiv(Y + int64_t(n - 1) * Half, S));
-    auto param = [&](int, int, double (&lin)[2], double (&per)[2], double& z, double& q) {
+    auto param = [&](int, int, double(&lin)[2], double(&per)[2], double& z, double& q,
+                     bool = true) {
         lin[0] = per[0] = 1.0;
         lin[1] = per[1] = 0.0;
         z = p.z + p.depthOffset;
