@@ -24,14 +24,21 @@ constexpr int depthBits(DepthFormat f) {
     return 0;
 }
 
+/// std::nearbyint (to nearest, ties to even, in the default rounding mode) of 0 <= x < 2^52:
+/// x + 2^52 has no fraction bits, so the addition itself rounds, and subtracting 2^52 back is
+/// exact. (Inline where the baseline ISA has no rounding instruction for the library call.)
+inline double nearbyintNonNegative(double x) { return (x + 0x1p52) - 0x1p52; }
+
 /// Window z (clamped to [0, 1]) to the stored key. Fixed-point formats round to nearest
 /// (GL 4.6 §13.8.1 / 2.1 §2.11.1, z_stored = round(z * (2^N - 1))), ties to even as Mesa does.
 inline uint32_t depthToKey(DepthFormat f, double z) {
     if (!(z > 0.0)) z = 0.0;  // also maps NaN and -0 to +0
     if (z > 1.0) z = 1.0;
     switch (f) {
-        case DepthFormat::D16: return uint32_t(std::nearbyint(z * 65535.0));
-        case DepthFormat::D24S8: return uint32_t(std::nearbyint(z * 16777215.0));
+        case DepthFormat::D16:
+            return uint32_t(nearbyintNonNegative(z * 65535.0));
+        case DepthFormat::D24S8:
+            return uint32_t(nearbyintNonNegative(z * 16777215.0));
         case DepthFormat::D32F: return std::bit_cast<uint32_t>(float(z));
         case DepthFormat::None: return 0;
     }

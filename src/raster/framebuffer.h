@@ -143,7 +143,8 @@ private:
 inline uint8_t floatToUnorm8(float c) {
     if (!(c > 0.0f)) return 0;  // also NaN
     if (c >= 1.0f) return 255;
-    return uint8_t(std::nearbyint(c * 255.0f));
+    // std::nearbyint of 0 < c * 255 < 2^23 (depth_format.h's nearbyintNonNegative in float).
+    return uint8_t((c * 255.0f + 0x1p23f) - 0x1p23f);
 }
 
 }  // namespace sgl

@@ -6,7 +6,10 @@
 // buffer removes it. Polygon offset removes the fighting of lines drawn over faces.
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "math/transform.h"
 #include "raster/pipeline.h"
@@ -14,6 +17,38 @@
 
 namespace sgl {
 namespace {
+
+// depthToKey and floatToUnorm8 round with an addition of 2^52 (2^23) rather than a library
+// call: the same as std::nearbyint (ties to even) on every value near and at the halfway
+// points between keys, and on random values.
+TEST(Rounding, KeysAndUnorm8AreNearbyint) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (DepthFormat f : {DepthFormat::D16, DepthFormat::D24S8}) {
+        const double m = f == DepthFormat::D16 ? 65535.0 : 16777215.0;
+        auto check = [&](double z) {
+            ASSERT_EQ(depthToKey(f, z), uint32_t(std::nearbyint(z * m))) << z;
+        };
+        for (uint32_t k = 0; k < 70000; ++k) {
+            const double tie = (double(k % uint32_t(m)) + 0.5) / m;
+            check(tie);
+            check(std::nextafter(tie, 0.0));
+            check(std::nextafter(tie, 1.0));
+            check(u(rng));
+        }
+    }
+    for (int k = 0; k < 255; ++k) {
+        const float tie = (float(k) + 0.5f) / 255.0f;
+        for (float c :
+             {tie, std::nextafter(tie, 0.0f), std::nextafter(tie, 1.0f), float(k) / 255.0f})
+            if (c > 0.0f && c < 1.0f)
+                ASSERT_EQ(floatToUnorm8(c), uint8_t(std::nearbyint(c * 255.0f))) << c;
+    }
+    for (uint32_t bits = 0x3b000000u; bits < 0x3f800000u; bits += 97) {  // ~2^-9 .. 1
+        const float c = std::bit_cast<float>(bits);
+        ASSERT_EQ(floatToUnorm8(c), uint8_t(std::nearbyint(c * 255.0f))) << c;
+    }
+}
 
 using harness::ClipSpaceProgram;
 
