@@ -22,6 +22,10 @@ int64_t floorDiv(int64_t a, int64_t b) {
     return q;
 }
 int64_t ceilDiv(int64_t a, int64_t b) { return -floorDiv(-a, b); }
+// floorDiv and ceilDiv by S = 2^SubPixelBits: an arithmetic shift is floor division by a power
+// of two (C++20 defines >> of a negative value so).
+int64_t floorDivS(int64_t a) { return a >> SubPixelBits; }
+int64_t ceilDivS(int64_t a) { return -((-a) >> SubPixelBits); }
 
 // ceilDiv(a, d) for a sequence a, a + step, a + 2 step, ... with d > 0 and |step| <= d, without
 // a division per term: a = q d - r with 0 <= r < d is kept exactly, and each step moves q by
@@ -184,11 +188,11 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
     // Major-axis pixel range: centres c with c in [m0, m1) (dm > 0) or (m1, m0] (dm < 0).
     int64_t iLo, iHi;
     if (dm > 0) {
-        iLo = ceilDiv(m0 - Half, S);
-        iHi = ceilDiv(m0 + dm - Half, S) - 1;
+        iLo = ceilDivS(m0 - Half);
+        iHi = ceilDivS(m0 + dm - Half) - 1;
     } else {
-        iLo = floorDiv(m0 + dm - Half, S) + 1;
-        iHi = floorDiv(m0 - Half, S);
+        iLo = floorDivS(m0 + dm - Half) + 1;
+        iHi = floorDivS(m0 - Half);
     }
     // Diamond exit at the ends (GL 4.6 §14.5.1): the pixel whose diamond
     // |x - xc| + |y - yc| < 1/2 holds the start is drawn, since the segment leaves it, and the
@@ -197,8 +201,8 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
     // rule above already is the diamond-exit rule there. (The diamond is symmetric in x and y,
     // so the test reads the same in major/minor coordinates.)
     auto diamondOf = [](int64_t m, int64_t n, int64_t& pm, int64_t& pn) {
-        pm = floorDiv(m, S);
-        pn = floorDiv(n, S);
+        pm = floorDivS(m);
+        pn = floorDivS(n);
         return std::abs(m - (pm * S + Half)) + std::abs(n - (pn * S + Half)) < Half;
     };
     bool startInDiamond = false;
@@ -284,10 +288,10 @@ int rasterizePoint(const FragmentContext& ctx, const PointSetup& p, const PixelR
     const int n = std::max(1, int(std::ceil(double(p.size) - 0.5)));
     const int64_t X = int64_t(std::nearbyint(p.x * double(S)));
     const int64_t Y = int64_t(std::ceil(p.y * double(S) - 0.5));
-    const int x0 = int(floorDiv(X - int64_t(n + 1) * Half, S) + 1);
-    const int x1 = int(floorDiv(X + int64_t(n - 1) * Half, S));
-    const int y0 = int(floorDiv(Y - int64_t(n + 1) * Half, S) + 1);
-    const int y1 = int(floorDiv(Y + int64_t(n - 1) * Half, S));
+    const int x0 = int(floorDivS(X - int64_t(n + 1) * Half) + 1);
+    const int x1 = int(floorDivS(X + int64_t(n - 1) * Half));
+    const int y0 = int(floorDivS(Y - int64_t(n + 1) * Half) + 1);
+    const int y1 = int(floorDivS(Y + int64_t(n - 1) * Half));
     auto param = [&](int, int, double(&lin)[2], double(&per)[2], double& z, double& q,
                      bool = true) {
         lin[0] = per[0] = 1.0;
