@@ -31,6 +31,7 @@ FragmentContext FragmentContext::make(const PipelineState& s, const Program& p, 
     c.blend = s.blend.enabled;
     c.colorWriteAll = s.colorWrite[0] && s.colorWrite[1] && s.colorWrite[2] && s.colorWrite[3];
     c.colorWriteAny = s.colorWrite[0] || s.colorWrite[1] || s.colorWrite[2] || s.colorWrite[3];
+    c.directFast = c.direct && !c.blend && c.colorWriteAll && !c.writesDepth;
     c.triangleKernel = selectTriangleKernel(c);
     c.smallTriangleBlocks = smallTriangleBlocksEnabled();
     return c;

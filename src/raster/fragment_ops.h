@@ -44,6 +44,9 @@ struct FragmentContext {
     bool writesDepth = false; ///< program->writesDepth()
     bool readsFragCoord = true;  ///< program->readsFragCoord()
     bool direct = false;         ///< program->directColor(directColor)
+    /// direct, with replace-only fragment operations (no blending, every channel written, no
+    /// gl_FragDepth): the rasterizer computes the colour itself and never calls fragment().
+    bool directFast = false;
     DirectColor directColor;
     uint32_t directPacked = 0;  ///< directColor.constant as RGBA8 bytes (floatToUnorm8)
     /// Whether any varying of the layout is Smooth / NoPerspective (the interpolation weights

@@ -687,10 +687,8 @@ void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool read
         const DepthFormat fmt = b.frag.framebuffer->depthFormat();
         // The kernel reads a triangle's vertex records for the varyings it interpolates: none
         // for a DirectColor of constants on its fast path (a GL draw with one glColor).
-        const FragmentContext& f = b.frag;
-        const bool constantColor =
-            f.direct && f.directColor.count == 0 && !f.blend && f.colorWriteAll && !f.writesDepth;
-        const bool varyings = f.layout.count > 0 && !constantColor;
+        const bool varyings =
+            b.frag.layout.count > 0 && !(b.frag.directFast && b.frag.directColor.count == 0);
         uint64_t hidden = 0;
         KernelScratch scratch;  // this tile visit's fragment quads
         for (uint32_t ci = 0; ci < n; ++ci) {

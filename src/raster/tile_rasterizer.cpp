@@ -250,7 +250,7 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
     if (iLo > iHi) return 0;
     FragmentQuad quad;
     // A DirectColor program with replace-only fragment operations: the one fragment alone.
-    const bool direct = ctx.direct && !ctx.blend && ctx.colorWriteAll && !ctx.writesDepth;
+    const bool direct = ctx.directFast;
     // Minor coordinate of the segment at centre c = i S + Half: N = n0 + (c - m0) dn / dm,
     // kept as the exact fraction num / den; the rows j whose centre j S + Half lies in
     // [N - wi S/2, N + wi S/2) run from ceil((num - (halfW + Half) den) / (S den)) to

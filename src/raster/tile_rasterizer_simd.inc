@@ -155,6 +155,20 @@ SGL_SIMD_INLINE bool smallEnough(const TriangleSetup& t, const int64_t (&origin)
     return (ab >> 14) == 0 && (o >> 30) == 0;
 }
 
+// Varyings [0, n) of triangle t as v0, v1 - v0 and v2 - v0, each in all four lanes (the
+// operands of value()'s Smooth expression, read once per triangle).
+SGL_SIMD_INLINE void smoothLanes(const TriangleSetup& t, int n, F4* base, F4* d1, F4* d2) {
+    const float *v0 = t.vertex[0] + ShadedVertices::VaryingOffset,
+                *v1 = t.vertex[1] + ShadedVertices::VaryingOffset,
+                *v2 = t.vertex[2] + ShadedVertices::VaryingOffset;
+    for (int v = 0; v < n; ++v) {
+        const float a = v0[v];
+        base[v] = F4::splat(a);
+        d1[v] = F4::splat(v1[v] - a);
+        d2[v] = F4::splat(v2[v] - a);
+    }
+}
+
 // How each varying of a triangle is interpolated: v0 + w1 (v1 - v0) + w2 (v2 - v0) with
 // perspective (Smooth) or screen-space (NoPerspective) weights, or the provoking vertex's value.
 // The vertex values are read (prepare) at the first quad that passes the depth test: a
@@ -179,19 +193,14 @@ struct VaryingPlan {
         count = layout.count;
         mode = layout.interpolation.data();
         if (ctx.allSmooth) {  // the loop below without its per-varying choices
+            if (forApply) {
+                lanes = true;
+                smoothLanes(t, count, base4, d14, d24);
+                return;
+            }
             const float *v0 = t.vertex[0] + ShadedVertices::VaryingOffset,
                         *v1 = t.vertex[1] + ShadedVertices::VaryingOffset,
                         *v2 = t.vertex[2] + ShadedVertices::VaryingOffset;
-            if (forApply) {
-                lanes = true;
-                for (int v = 0; v < count; ++v) {
-                    const float a = v0[v];
-                    base4[v] = F4::splat(a);
-                    d14[v] = F4::splat(v1[v] - a);
-                    d24[v] = F4::splat(v2[v] - a);
-                }
-                return;
-            }
             for (int v = 0; v < count; ++v) {
                 base[v] = v0[v];
                 d1[v] = v1[v] - v0[v];
@@ -447,13 +456,7 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
         if constexpr (smoothChannels > 0) {
             if (!colorReady) {
                 colorReady = true;
-                constexpr int k = ShadedVertices::VaryingOffset;
-                for (int c = 0; c < smoothChannels; ++c) {
-                    const float v0 = t.vertex[0][k + c];
-                    colorBase[c] = F4::splat(v0);
-                    colorD1[c] = F4::splat(t.vertex[1][k + c] - v0);
-                    colorD2[c] = F4::splat(t.vertex[2][k + c] - v0);
-                }
+                smoothLanes(t, smoothChannels, colorBase, colorD1, colorD2);
             }
         } else {
             plan.prepareOnce(ctx, t, /*forApply=*/!direct);
