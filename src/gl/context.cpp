@@ -599,7 +599,7 @@ void Context::drawImmediatePart() {
 }
 
 void Context::color(float r, float g, float b, float a) {
-    current_.color = {r, g, b, a};
+    setCurrentPiece(offsetof(ImmediateVertex, color), r, g, b, a);
     trackColorMaterial();
 }
 

@@ -13,6 +13,8 @@
 
 #include <GL/gl.h>
 
+#include <cstddef>
+#include <cstring>
 #include <functional>
 #include <map>
 #include <memory>
@@ -168,8 +170,16 @@ class Context {
         v.position = {x, y, z, w};
     }
     void color(float r, float g, float b, float a);
-    void normal(float x, float y, float z) { current_.normal = {x, y, z}; }
-    void texCoord(float s, float t, float r, float q) { current_.texCoord = {s, t, r, q}; }
+    /// The normal and the edge flag after it are one 16-byte piece of the current record (see
+    /// setCurrentPiece).
+    void normal(float x, float y, float z) {
+        static_assert(offsetof(ImmediateVertex, edgeFlag) ==
+                      offsetof(ImmediateVertex, normal) + 12);
+        setCurrentPiece(offsetof(ImmediateVertex, normal), x, y, z, current_.edgeFlag);
+    }
+    void texCoord(float s, float t, float r, float q) {
+        setCurrentPiece(offsetof(ImmediateVertex, texCoord), s, t, r, q);
+    }
     void edgeFlag(bool flag);
     void rect(float x1, float y1, float x2, float y2);
 
@@ -371,6 +381,16 @@ class Context {
     std::vector<ClientAttribFrame> clientAttribStack_;
 
     std::optional<GLenum> primitive_;  ///< set between glBegin and glEnd
+    /// Writes the 16 bytes at `offset` of the current record (a vec4, or the normal and the
+    /// edge flag) with one store. glVertex copies the record in 16-byte loads, and a load
+    /// cannot be forwarded from the narrower stores that wrote its bytes just before: with the
+    /// normal stored as three floats, each glNormal/glVertex pair waited on that (measured:
+    /// three quarters of glVertex3fv's time on a 1M-triangle mesh).
+    void setCurrentPiece(size_t offset, float a, float b, float c, float d) {
+        using Piece = float __attribute__((vector_size(16)));
+        const Piece p = {a, b, c, d};
+        std::memcpy(reinterpret_cast<char*>(&current_) + offset, &p, sizeof p);
+    }
     /// vertex() when the vertices need more room or make a part to draw.
     void vertexAndDrawPart(float x, float y, float z, float w);
     std::vector<ImmediateVertex> vertices_;

@@ -1,6 +1,7 @@
 /* glEdgeFlag: a GL_POLYGON and GL_TRIANGLES in GL_LINE (and GL_POINT) mode draw only the
  * edges whose starting vertex had the edge flag set (a quad split into two triangles shows
- * no diagonal). */
+ * no diagonal). A glNormal between a flag and its vertex leaves the flag as it is (softgl
+ * stores the normal and the flag together). */
 #include "harness.h"
 
 const struct program_config config = {.width = 64, .height = 48, .depth_bits = 0};
@@ -15,6 +16,7 @@ void draw(void) {
     glVertex2f(4.3f, 4.2f);
     glVertex2f(28.3f, 4.2f);
     glEdgeFlag(GL_FALSE);
+    glNormal3f(0, 0, 1); /* lighting is off: only the flag matters */
     glVertex2f(28.3f, 28.2f);
     glColor3f(0, 1, 0);
     glEdgeFlag(GL_TRUE);
