@@ -258,8 +258,46 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
     // at most S den in magnitude (|dn| <= |dm| on the major axis).
     const int64_t halfW = int64_t(wi) * Half;
     const int64_t num0 = n0 * den + (iLo * S + Half - m0) * dn * sgn;
-    CeilDivSteps lo(num0 - (halfW + Half) * den, S * den, S * dn * sgn),
-        hi(num0 + (halfW - Half) * den, S * den, S * dn * sgn);
+    CeilDivSteps lo(num0 - (halfW + Half) * den, S * den, S * dn * sgn);
+    if (direct && ctx.directColor.count == 0 && wi == 1) {
+        // A width-1 line of a constant colour on replace-only fragment operations (a
+        // wireframe): shadeDirect's work for each pixel, without its weights, with the
+        // context's values in locals (the stores below may alias them), and with one row per
+        // column: for width 1 the rows [lo.q, hi.q - 1] below are the one row lo.q, the only
+        // centre in a window [N - S/2, N + S/2) of height S. The start pixel needs no case
+        // either: a start (m0, n0) in the diamond of pixel (pm, pn) has
+        // |m0 - cm| + |n0 - cn| < S/2 about its centre, so at that column's centre cm the
+        // segment's N = n0 + (cm - m0) dn / dm (|dn| <= |dm|) is within S/2 of cn, inside
+        // row pn: lo.q is startMin there.
+        Framebuffer& fb = *ctx.framebuffer;
+        const DepthFormat fmt = fb.depthFormat();
+        const bool depthTest = ctx.depthTest, depthWrite = ctx.depthWrite;
+        const CompareFunc func = ctx.state->depthFunc;
+        uint32_t* const keys = fb.depthKeys();
+        const size_t fbw = size_t(fb.width());
+        const uint32_t packed = ctx.directPacked;
+        // param's t = c / dm of the centre c = i S + Half - m0 of column i, and its depth.
+        const double z0 = l.z[0], dz = l.z[1] - l.z[0], offset = l.depthOffset, d = double(dm);
+        for (int64_t i = iLo; i <= iHi; ++i, lo.next()) {
+            const int64_t j = lo.q;
+            if (j < rMinLo || j > rMinHi) continue;
+            const int px = int(xMajor ? i : j), py = int(xMajor ? j : i);
+            const double tt = double(i * S + Half - m0) / d;
+            const double depth = clampDepth(z0 + tt * dz + offset);
+            uint32_t key = 0;
+            uint32_t* stored = nullptr;
+            if (depthTest) {
+                key = depthToKey(fmt, depth);
+                stored = keys + size_t(py) * fbw + size_t(px);
+                if (!compare(func, key, *stored)) continue;
+            }
+            if (depthWrite) *stored = key;
+            std::memcpy(fb.color(px, py), &packed, 4);
+            ++written;
+        }
+        return written;
+    }
+    CeilDivSteps hi(num0 + (halfW - Half) * den, S * den, S * dn * sgn);
     for (int64_t i = iLo; i <= iHi; ++i, lo.next(), hi.next()) {
         int64_t jLo = lo.q, jHi = hi.q - 1;
         if (startInDiamond && i == startMaj && wi == 1) jLo = jHi = startMin;  // the start pixel

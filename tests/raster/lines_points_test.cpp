@@ -7,8 +7,10 @@
 #include <random>
 #include <set>
 
+#include "direct_color_check.h"
 #include "raster/pipeline.h"
 #include "reference_raster.h"
+#include "shader/builtin_programs.h"
 
 namespace sgl {
 namespace {
@@ -130,6 +132,97 @@ TEST(Lines, VerticalAndDiagonalLinesLightOnePixelPerMajorStep) {
         EXPECT_NEAR(double(s.fragments), double(expected), 1.0) << "line " << i;
         EXPECT_EQ(lit.size(), s.fragments);
     }
+}
+
+// The rasterizer's path for width-1 lines of a constant colour on replace-only fragment
+// operations (a wireframe: tile_rasterizer.cpp) against its general path, fragment() per pixel
+// through a program that declines directColor: the same colours and depth keys for each depth
+// format and function, with and without depth writes, for lines and for triangles drawn as
+// lines with polygon offset. Each scene draws its segments twice in two colours, so that ties
+// (LEQUAL) and the first draw's depths both decide. Endpoints lie on pixel centres,
+// near them and anywhere on the sub-pixel grid, some past the framebuffer; lines of width 2
+// (the general path in both) are drawn too.
+TEST(Lines, ThinConstantColourLinesGiveTheGeneralPathsPixels) {
+    constexpr int W = 150, H = 110;
+    const Viewport vp{0, 0, W, H};
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> ux(-4.0, W + 4.0), uy(-4.0, H + 4.0), near(-0.5, 0.5),
+        step(-14.0, 14.0), z(0.05, 0.95);
+    std::vector<vec4> pos;
+    for (int i = 0; i < 2400; ++i) {
+        double x = std::floor(ux(rng)) + 0.5, y = std::floor(uy(rng)) + 0.5;
+        if (i % 2 == 1) {  // the end, from the start before it
+            const vec4& a = pos.back();
+            x = (double(a.x) + 1.0) * 0.5 * W + step(rng);
+            y = (double(a.y) + 1.0) * 0.5 * H + step(rng);
+        } else if (i % 6 == 2) {
+            x += near(rng) * 0.9, y += near(rng) * 0.9;  // in or near the centre's diamond
+        } else if (i % 6 == 4) {
+            x += near(rng) * 2.0, y += near(rng) * 2.0;
+        }
+        x = std::round(x * 256.0) / 256.0, y = std::round(y * 256.0) / 256.0;
+        pos.push_back(harness::ndcFromWindow(vp, x, y, z(rng)));
+    }
+    const VertexAttribs attribs = harness::makeAttribs(pos);
+    ConstantColorProgram first, second;
+    first.color = vec4(0.9f, 0.4f, 0.1f, 1.0f);
+    second.color = vec4(0.2f, 0.8f, 0.6f, 0.5f);
+    struct Image {
+        std::vector<uint8_t> color;
+        std::vector<uint32_t> depth;
+    };
+    auto render = [&](const Program& a, const Program& b, const PipelineState& st, DepthFormat fmt,
+                      Topology t) {
+        Framebuffer fb = std::move(Framebuffer::create(W, H, fmt).value());
+        fb.clearColor(vec4(0.1f, 0.2f, 0.3f, 1.0f));
+        fb.clearDepth(0.55);
+        Renderer r;
+        DrawCall dc;
+        dc.topology = t;
+        dc.count = uint32_t(pos.size());
+        EXPECT_TRUE(r.draw(fb, st, a, attribs, dc).ok());
+        EXPECT_TRUE(r.draw(fb, st, b, attribs, dc).ok());
+        Image im;
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) {
+                im.color.insert(im.color.end(), fb.color(x, y), fb.color(x, y) + 4);
+                im.depth.push_back(fb.depthKey(x, y));
+            }
+        return im;
+    };
+    int scenes = 0;
+    for (DepthFormat fmt : {DepthFormat::D24S8, DepthFormat::D16, DepthFormat::D32F})
+        for (CompareFunc func :
+             {CompareFunc::Less, CompareFunc::LessEqual, CompareFunc::Greater, CompareFunc::Always})
+            for (int variant = 0; variant < 4; ++variant) {
+                // 0: lines; 1: without depth writes; 2: triangles as lines, offset; 3: width 2.
+                if (fmt != DepthFormat::D24S8 && variant == 3) continue;
+                SCOPED_TRACE(::testing::Message() << "format " << int(fmt) << ", function "
+                                                  << int(func) << ", variant " << variant);
+                Framebuffer probe = std::move(Framebuffer::create(W, H, fmt).value());
+                PipelineState st = harness::fullViewport(probe);
+                st.depthTest = true;
+                st.depthFunc = func;
+                st.depthWrite = variant != 1;
+                Topology t = Topology::Lines;
+                if (variant == 2) {
+                    t = Topology::Triangles;
+                    st.polygonModeFront = st.polygonModeBack = PolygonMode::Line;
+                    st.polygonOffset = {.factor = 1.5f, .units = 4.0f, .line = true};
+                }
+                if (variant == 3) st.lineWidth = 2.0f;
+                const Image direct = render(first, second, st, fmt, t);
+                const Image general = render(direct_check::Undirected(first),
+                                             direct_check::Undirected(second), st, fmt, t);
+                size_t drawn = 0;
+                for (size_t p = 0; p < direct.color.size(); p += 4)
+                    drawn += direct.color[p] != 26 ? 1 : 0;
+                EXPECT_GT(drawn, 1500u) << "lines are drawn";
+                EXPECT_TRUE(direct.color == general.color);
+                EXPECT_TRUE(direct.depth == general.depth);
+                ++scenes;
+            }
+    EXPECT_EQ(scenes, 3 * 4 * 3 + 4);
 }
 
 TEST(Lines, WidthLightsThatManyRowsOrColumns) {
