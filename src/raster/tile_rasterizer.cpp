@@ -278,24 +278,37 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
         const uint32_t packed = ctx.directPacked;
         // param's t = c / dm of the centre c = i S + Half - m0 of column i, and its depth.
         const double z0 = l.z[0], dz = l.z[1] - l.z[0], offset = l.depthOffset, d = double(dm);
-        for (int64_t i = iLo; i <= iHi; ++i, lo.next()) {
-            const int64_t j = lo.q;
-            if (j < rMinLo || j > rMinHi) continue;
-            const int px = int(xMajor ? i : j), py = int(xMajor ? j : i);
-            const double tt = double(i * S + Half - m0) / d;
-            const double depth = clampDepth(z0 + tt * dz + offset);
-            uint32_t key = 0;
-            uint32_t* stored = nullptr;
-            if (depthTest) {
-                key = depthToKey(fmt, depth);
-                stored = keys + size_t(py) * fbw + size_t(px);
-                if (!compare(func, key, *stored)) continue;
+        // Compiled for the usual state too (the test and writes on, D24S8, LESS or LEQUAL:
+        // Known = 1 or 2), without the choices of format and function per pixel.
+        auto run = [&]<int Known>() {
+            const DepthFormat f = Known ? DepthFormat::D24S8 : fmt;
+            for (int64_t i = iLo; i <= iHi; ++i, lo.next()) {
+                const int64_t j = lo.q;
+                if (j < rMinLo || j > rMinHi) continue;
+                const int px = int(xMajor ? i : j), py = int(xMajor ? j : i);
+                const double tt = double(i * S + Half - m0) / d;
+                const double depth = clampDepth(z0 + tt * dz + offset);
+                uint32_t key = 0;
+                uint32_t* stored = nullptr;
+                if (Known || depthTest) {
+                    key = depthToKey(f, depth);
+                    stored = keys + size_t(py) * fbw + size_t(px);
+                    const bool pass = Known == 1   ? key < *stored
+                                      : Known == 2 ? key <= *stored
+                                                   : compare(func, key, *stored);
+                    if (!pass) continue;
+                }
+                if (Known || depthWrite) *stored = key;
+                std::memcpy(fb.color(px, py), &packed, 4);
+                ++written;
             }
-            if (depthWrite) *stored = key;
-            std::memcpy(fb.color(px, py), &packed, 4);
-            ++written;
+            return written;
+        };
+        if (depthTest && depthWrite && fmt == DepthFormat::D24S8) {
+            if (func == CompareFunc::Less) return run.template operator()<1>();
+            if (func == CompareFunc::LessEqual) return run.template operator()<2>();
         }
-        return written;
+        return run.template operator()<0>();
     }
     CeilDivSteps hi(num0 + (halfW - Half) * den, S * den, S * dn * sgn);
     for (int64_t i = iLo; i <= iHi; ++i, lo.next(), hi.next()) {
