@@ -37,13 +37,10 @@ struct CeilDivSteps {
     }
     void next() {
         r -= step;  // a + step = q d - (r - step), with -d <= r - step < 2d
-        if (r < 0) {
-            r += d;
-            ++q;
-        } else if (r >= d) {
-            r -= d;
-            --q;
-        }
+        // Without branches: on a sloped line they follow the slope's digits.
+        const int64_t under = -int64_t(r < 0), over = -int64_t(r >= d);
+        r += (d & under) - (d & over);
+        q += over - under;
     }
 };
 
@@ -290,15 +287,29 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
                 const double depth = clampDepth(z0 + tt * dz + offset);
                 uint32_t key = 0;
                 uint32_t* stored = nullptr;
-                if (Known || depthTest) {
+                if constexpr (Known != 0) {
+                    // Without a branch on the test, which a wireframe's hidden edges make as
+                    // good as random: both pixels are written, with what they hold where the
+                    // test fails.
                     key = depthToKey(f, depth);
                     stored = keys + size_t(py) * fbw + size_t(px);
-                    const bool pass = Known == 1   ? key < *stored
-                                      : Known == 2 ? key <= *stored
-                                                   : compare(func, key, *stored);
-                    if (!pass) continue;
+                    const uint32_t old = *stored;
+                    const bool pass = Known == 1 ? key < old : key <= old;
+                    *stored = pass ? key : old;
+                    uint8_t* const dst = fb.color(px, py);
+                    uint32_t colour;
+                    std::memcpy(&colour, dst, 4);
+                    colour = pass ? packed : colour;
+                    std::memcpy(dst, &colour, 4);
+                    written += pass ? 1 : 0;
+                    continue;
                 }
-                if (Known || depthWrite) *stored = key;
+                if (depthTest) {
+                    key = depthToKey(f, depth);
+                    stored = keys + size_t(py) * fbw + size_t(px);
+                    if (!compare(func, key, *stored)) continue;
+                }
+                if (depthWrite) *stored = key;
                 std::memcpy(fb.color(px, py), &packed, 4);
                 ++written;
             }

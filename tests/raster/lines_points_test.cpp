@@ -136,7 +136,8 @@ TEST(Lines, VerticalAndDiagonalLinesLightOnePixelPerMajorStep) {
 
 // The rasterizer's path for width-1 lines of a constant colour on replace-only fragment
 // operations (a wireframe: tile_rasterizer.cpp) against its general path, fragment() per pixel
-// through a program that declines directColor: the same colours and depth keys for each depth
+// through a program that declines directColor: the same colours, depth keys and fragment
+// counts for each depth
 // format and function, with and without depth writes, for lines and for triangles drawn as
 // lines with polygon offset. Each scene draws its segments twice in two colours, so that ties
 // (LEQUAL) and the first draw's depths both decide. Endpoints lie on pixel centres,
@@ -170,6 +171,7 @@ TEST(Lines, ThinConstantColourLinesGiveTheGeneralPathsPixels) {
     struct Image {
         std::vector<uint8_t> color;
         std::vector<uint32_t> depth;
+        uint64_t fragments = 0;  ///< written, as DrawStats counts them
     };
     auto render = [&](const Program& a, const Program& b, const PipelineState& st, DepthFormat fmt,
                       Topology t) {
@@ -180,9 +182,12 @@ TEST(Lines, ThinConstantColourLinesGiveTheGeneralPathsPixels) {
         DrawCall dc;
         dc.topology = t;
         dc.count = uint32_t(pos.size());
-        EXPECT_TRUE(r.draw(fb, st, a, attribs, dc).ok());
-        EXPECT_TRUE(r.draw(fb, st, b, attribs, dc).ok());
         Image im;
+        for (const Program* prog : {&a, &b}) {
+            const Result<DrawStats> stats = r.draw(fb, st, *prog, attribs, dc);
+            EXPECT_TRUE(stats.ok());
+            if (stats.ok()) im.fragments += stats->fragments;
+        }
         for (int y = 0; y < H; ++y)
             for (int x = 0; x < W; ++x) {
                 im.color.insert(im.color.end(), fb.color(x, y), fb.color(x, y) + 4);
@@ -220,6 +225,7 @@ TEST(Lines, ThinConstantColourLinesGiveTheGeneralPathsPixels) {
                 EXPECT_GT(drawn, 1500u) << "lines are drawn";
                 EXPECT_TRUE(direct.color == general.color);
                 EXPECT_TRUE(direct.depth == general.depth);
+                EXPECT_EQ(direct.fragments, general.fragments);
                 ++scenes;
             }
     EXPECT_EQ(scenes, 3 * 4 * 3 + 4);
