@@ -445,7 +445,10 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
                 stored = U4::load(s);
             }
             mask &= depthPass(depthFunc, keys, stored);
-            if (!mask) return 0;
+            // A constant colour costs less to write back unchanged (the lanes' selects keep
+            // what the quad holds) than a branch on whether any lane passed, which a closed
+            // mesh's hidden back faces make unpredictable (bunny black -4%).
+            if (!K::directConstant && !mask) return 0;
         }
 
         // Perspective-correct weights w_k = l_k / w_clip,k / sum_j l_j / w_clip,j (only
