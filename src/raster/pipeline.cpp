@@ -173,18 +173,22 @@ Result<DrawStats> Renderer::drawPrimitives(Framebuffer& fb, const PipelineState&
     }
 
     // Primitive assembly: invalid slots are mapped to a vertex past the end and dropped below.
-    // Independent triangles are formed from the slots as the front end reaches them.
+    // Independent triangles and lines are formed from the slots as the front end reaches them.
     const bool slotTriangles = topology == Topology::Triangles;
+    const bool slotLines = topology == Topology::Lines;
     const bool lastProvoking = state.provokingVertex == ProvokingVertex::Last;
-    if (slotTriangles)
+    if (slotTriangles || slotLines)
         primitives_.clear();
     else
         assemblePrimitives(topology, state.provokingVertex, elements_, primitives_);
     auto primitiveAt = [&](size_t i) {
         return slotTriangles ? assembledTriangle(elements_.data(), i, lastProvoking)
+               : slotLines   ? assembledLine(elements_.data(), i, lastProvoking)
                              : primitives_[i];
     };
-    const size_t primitiveTotal = slotTriangles ? elements_.size() / 3 : primitives_.size();
+    const size_t primitiveTotal = slotTriangles ? elements_.size() / 3
+                                  : slotLines   ? elements_.size() / 2
+                                                : primitives_.size();
     stats.primitives = primitiveTotal + missing;
     stats.invalid = missing;
 

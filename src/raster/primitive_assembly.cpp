@@ -51,7 +51,9 @@ void assemblePrimitives(Topology topology, ProvokingVertex provoking,
             for (size_t i = 0; i < n; ++i) out.push_back({{s[i], 0, 0}, s[i]});
             break;
         case Topology::Lines:
-            for (size_t i = 0; i + 1 < n; i += 2) line(s[i], s[i + 1]);
+            out.reserve(n / 2);
+            for (size_t i = 0; i + 1 < n; i += 2)
+                out.push_back(assembledLine(s.data(), i / 2, last));
             break;
         case Topology::LineStrip:
             for (size_t i = 0; i + 1 < n; ++i) line(s[i], s[i + 1]);

@@ -36,6 +36,14 @@ inline AssembledPrimitive assembledTriangle(const uint32_t* slots, size_t i, boo
     return {{s[0], s[1], s[2]}, lastProvoking ? s[2] : s[0], 7};
 }
 
+/// Line i of independent lines (Topology::Lines) over `slots`: elements 2i, 2i + 1, provoking
+/// the last or the first; formed on the fly for the same reason (a wireframe of the
+/// million-triangle sphere has 1.5M lines).
+inline AssembledPrimitive assembledLine(const uint32_t* slots, size_t i, bool lastProvoking) {
+    const uint32_t* s = slots + 2 * i;
+    return {{s[0], s[1], 0}, lastProvoking ? s[1] : s[0], 7};
+}
+
 /// Assembles `slots` (one per element of the draw, in draw order) into primitives.
 /// Incomplete trailing primitives are ignored, as GL does.
 void assemblePrimitives(Topology topology, ProvokingVertex provoking,
