@@ -289,8 +289,8 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
                 uint32_t* stored = nullptr;
                 if constexpr (Known != 0) {
                     // Without a branch on the test, which a wireframe's hidden edges make as
-                    // good as random: both pixels are written, with what they hold where the
-                    // test fails.
+                    // good as random: the depth and colour are both written, with what they
+                    // held where the test fails.
                     key = depthToKey(f, depth);
                     stored = keys + size_t(py) * fbw + size_t(px);
                     const uint32_t old = *stored;
