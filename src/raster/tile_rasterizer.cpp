@@ -5,6 +5,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 
 #include "raster/limits.h"
 #include "raster/vertex_processor.h"
@@ -223,19 +224,22 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
     iLo = std::max<int64_t>(iLo, rMajLo);
     iHi = std::min<int64_t>(iHi, rMajHi);
 
+    // The line parameter t of the centre c = i S + Half of major-axis pixel i, (c - m0) / dm,
+    // unclamped. GL 4.6 (14.2) projects the centre onto the segment instead; the two agree on
+    // the line and differ off it (by up to width/2 times the slope), and this is what llvmpipe
+    // does (measured: tests/gl programs prim_lines, exact), so softgl's lines match Mesa's
+    // images. Past the ends t extrapolates, as llvmpipe's plane does. The depth at t is exact
+    // for constant z. (In locals: the pixel stores may alias the setup record.)
+    const double zStart = l.z[0], dz = l.z[1] - l.z[0], offset = l.depthOffset, d = double(dm);
+    auto tAt = [=](int64_t i) { return double(i * S + Half - m0) / d; };
+    auto depthAt = [=](double tt) { return zStart + tt * dz + offset; };
     // `weights`: the perspective weights and q are wanted (not for a constant colour).
     auto param = [&](int px, int py, double(&lin)[2], double(&per)[2], double& z, double& q,
                      bool weights = true) {
-        // The line parameter t of the pixel centre along the major axis, (c - m0) / dm,
-        // unclamped. GL 4.6 (14.2) projects the centre onto the segment instead; the two
-        // agree on the line and differ off it (by up to width/2 times the slope), and this
-        // is what llvmpipe does (measured: tests/gl programs prim_lines, exact), so softgl's
-        // lines match Mesa's images. Past the ends t extrapolates, as llvmpipe's plane does.
-        const double c = xMajor ? double(px * S + Half - l.x[0]) : double(py * S + Half - l.y[0]);
-        const double tt = c / double(dm);
+        const double tt = tAt(xMajor ? px : py);
         lin[0] = 1.0 - tt;
         lin[1] = tt;
-        z = l.z[0] + lin[1] * (l.z[1] - l.z[0]) + l.depthOffset;  // exact for constant z
+        z = depthAt(tt);
         if (!weights) return;
         const double p0 = lin[0] * double(l.invW[0]), p1 = lin[1] * double(l.invW[1]);
         q = p0 + p1;
@@ -258,68 +262,51 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
     CeilDivSteps lo(num0 - (halfW + Half) * den, S * den, S * dn * sgn);
     if (direct && ctx.directColor.count == 0 && wi == 1) {
         // A width-1 line of a constant colour on replace-only fragment operations (a
-        // wireframe): shadeDirect's work for each pixel, without its weights, with the
-        // context's values in locals (the stores below may alias them), and with one row per
-        // column: for width 1 the rows [lo.q, hi.q - 1] below are the one row lo.q, the only
-        // centre in a window [N - S/2, N + S/2) of height S. The start pixel needs no case
-        // either: a start (m0, n0) in the diamond of pixel (pm, pn) has
-        // |m0 - cm| + |n0 - cn| < S/2 about its centre, so at that column's centre cm the
-        // segment's N = n0 + (cm - m0) dn / dm (|dn| <= |dm|) is within S/2 of cn, inside
-        // row pn: lo.q is startMin there.
-        Framebuffer& fb = *ctx.framebuffer;
-        const DepthFormat fmt = fb.depthFormat();
-        const bool depthTest = ctx.depthTest, depthWrite = ctx.depthWrite;
-        const CompareFunc func = ctx.state->depthFunc;
-        uint32_t* const keys = fb.depthKeys();
-        const size_t fbw = size_t(fb.width());
-        const uint32_t packed = ctx.directPacked;
-        // param's t = c / dm of the centre c = i S + Half - m0 of column i, and its depth.
-        const double z0 = l.z[0], dz = l.z[1] - l.z[0], offset = l.depthOffset, d = double(dm);
-        // Compiled for the usual state too (the test and writes on, D24S8, LESS or LEQUAL:
-        // Known = 1 or 2), without the choices of format and function per pixel.
-        auto run = [&]<int Known>() {
-            const DepthFormat f = Known ? DepthFormat::D24S8 : fmt;
+        // wireframe), with one row per column: for width 1 the rows [lo.q, hi.q - 1] below are
+        // the one row lo.q, the only centre in a window [N - S/2, N + S/2) of height S. The
+        // start pixel needs no case either: a start (m0, n0) in the diamond of pixel (pm, pn)
+        // has |m0 - cm| + |n0 - cn| < S/2 about its centre, so at that column's centre cm the
+        // segment's N = n0 + (cm - m0) dn / dm (|dn| <= |dm|) is within S/2 of cn, inside row
+        // pn: lo.q is startMin there. `pixel(px, py, i)` writes one and returns its count.
+        auto columns = [&](auto pixel) {
+            int n = 0;
             for (int64_t i = iLo; i <= iHi; ++i, lo.next()) {
                 const int64_t j = lo.q;
                 if (j < rMinLo || j > rMinHi) continue;
-                const int px = int(xMajor ? i : j), py = int(xMajor ? j : i);
-                const double tt = double(i * S + Half - m0) / d;
-                const double depth = clampDepth(z0 + tt * dz + offset);
-                uint32_t key = 0;
-                uint32_t* stored = nullptr;
-                if constexpr (Known != 0) {
-                    // Without a branch on the test, which a wireframe's hidden edges make as
-                    // good as random: the depth and colour are both written, with what they
-                    // held where the test fails.
-                    key = depthToKey(f, depth);
-                    stored = keys + size_t(py) * fbw + size_t(px);
+                n += pixel(int(xMajor ? i : j), int(xMajor ? j : i), i);
+            }
+            return n;
+        };
+        Framebuffer& fb = *ctx.framebuffer;
+        const CompareFunc func = ctx.state->depthFunc;
+        if (ctx.depthTest && ctx.depthWrite && fb.depthFormat() == DepthFormat::D24S8 &&
+            (func == CompareFunc::Less || func == CompareFunc::LessEqual)) {
+            // The usual state: shadeDirect's work with the choices of format and function
+            // made, the context's values in locals, and without a branch on the test, which a
+            // wireframe's hidden edges make as good as random: the depth and colour are both
+            // written, with what they held where the test fails.
+            uint32_t* const keys = fb.depthKeys();
+            const size_t fbw = size_t(fb.width());
+            const uint32_t packed = ctx.directPacked;
+            auto tested = [&](auto lessEqual) {
+                return columns([&](int px, int py, int64_t i) {
+                    const uint32_t key =
+                        depthToKey(DepthFormat::D24S8, clampDepth(depthAt(tAt(i))));
+                    uint32_t* const stored = keys + size_t(py) * fbw + size_t(px);
                     const uint32_t old = *stored;
-                    const bool pass = Known == 1 ? key < old : key <= old;
+                    const bool pass = decltype(lessEqual)::value ? key <= old : key < old;
                     *stored = pass ? key : old;
                     uint8_t* const dst = fb.color(px, py);
                     uint32_t colour;
                     std::memcpy(&colour, dst, 4);
                     colour = pass ? packed : colour;
                     std::memcpy(dst, &colour, 4);
-                    written += pass ? 1 : 0;
-                    continue;
-                }
-                if (depthTest) {
-                    key = depthToKey(f, depth);
-                    stored = keys + size_t(py) * fbw + size_t(px);
-                    if (!compare(func, key, *stored)) continue;
-                }
-                if (depthWrite) *stored = key;
-                std::memcpy(fb.color(px, py), &packed, 4);
-                ++written;
-            }
-            return written;
-        };
-        if (depthTest && depthWrite && fmt == DepthFormat::D24S8) {
-            if (func == CompareFunc::Less) return run.template operator()<1>();
-            if (func == CompareFunc::LessEqual) return run.template operator()<2>();
+                    return pass ? 1 : 0;
+                });
+            };
+            return func == CompareFunc::Less ? tested(std::false_type{}) : tested(std::true_type{});
         }
-        return run.template operator()<0>();
+        return columns([&](int px, int py, int64_t) { return shadeDirect(ctx, px, py, l, param); });
     }
     CeilDivSteps hi(num0 + (halfW - Half) * den, S * den, S * dn * sgn);
     for (int64_t i = iLo; i <= iHi; ++i, lo.next(), hi.next()) {
