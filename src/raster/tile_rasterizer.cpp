@@ -229,7 +229,9 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
     // the line and differ off it (by up to width/2 times the slope), and this is what llvmpipe
     // does (measured: tests/gl programs prim_lines, exact), so softgl's lines match Mesa's
     // images. Past the ends t extrapolates, as llvmpipe's plane does. The depth at t is exact
-    // for constant z. (In locals: the pixel stores may alias the setup record.)
+    // for constant z. (In locals, captured by value: the pixel stores may alias the setup
+    // record and anything a reference reaches; captured by reference they cost the wireframe
+    // loop 10M instructions a frame.)
     const double zStart = l.z[0], dz = l.z[1] - l.z[0], offset = l.depthOffset, d = double(dm);
     auto tAt = [=](int64_t i) { return double(i * S + Half - m0) / d; };
     auto depthAt = [=](double tt) { return zStart + tt * dz + offset; };
