@@ -257,6 +257,7 @@ void BM_Raster(benchmark::State& st) {
                 KernelScratch scratch;  // one per tile visit, as the pipeline's tile loop
                 for (uint32_t c : binner.tile(tx, ty))
                     fragments += rasterizeTriangle(ctx, fe.tris[commandIndex(c)], rect, scratch);
+                finishTileVisit(ctx, scratch);
             }
     }
     st.counters["fragments/s"] = benchmark::Counter(double(fragments), benchmark::Counter::kIsRate);

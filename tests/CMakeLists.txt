@@ -37,6 +37,7 @@ softgl_add_test(softgl_raster_test
           raster/vertex_processor_test.cpp
           raster/fast_clear_test.cpp
           raster/setup_batch_test.cpp
+          raster/deferred_shading_test.cpp
   LIBS softgl_raster softgl_shader softgl_math softgl_util)
 target_include_directories(softgl_raster_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The SIMD builds of the triangle kernel, the batch set-up and the fragment-stage lanes define

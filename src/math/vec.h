@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <ostream>
 
 namespace sgl {
@@ -196,5 +197,14 @@ constexpr float Pi = 3.14159265358979323846f;
 constexpr double PiD = 3.14159265358979323846;
 constexpr float radians(float deg) { return deg * (Pi / 180.0f); }
 constexpr float degrees(float rad) { return rad * (180.0f / Pi); }
+
+/// float colour in [0, 1] to unorm8, rounding to nearest (GL 4.6 §2.3.5.1: round(c * 255)),
+/// ties to even in float as Mesa does (so 0.5/255 -> 0 and 2.5/255 -> 2).
+inline uint8_t floatToUnorm8(float c) {
+    if (!(c > 0.0f)) return 0;  // also NaN
+    if (c >= 1.0f) return 255;
+    // std::nearbyint of 0 < c * 255 < 2^23 (depth_format.h's nearbyintNonNegative in float).
+    return uint8_t((c * 255.0f + 0x1p23f) - 0x1p23f);
+}
 
 }  // namespace sgl

@@ -17,6 +17,7 @@ FragmentContext FragmentContext::make(const PipelineState& s, const Program& p, 
     c.depthWrite = c.depthTest && s.depthWrite;
     c.writesDepth = p.writesDepth();
     c.readsFragCoord = p.readsFragCoord();
+    c.shadesLanes = p.shadesLanes() && !p.mayDiscard() && !c.writesDepth;
     c.direct = p.directColor(c.directColor) && c.directColor.count >= 0 &&
                c.directColor.count <= 4 && c.directColor.first >= 0 &&
                c.directColor.first + c.directColor.count <= c.layout.count;

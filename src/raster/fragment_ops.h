@@ -7,6 +7,7 @@
 #include <cstdint>
 
 #include "raster/framebuffer.h"
+#include "raster/limits.h"
 #include "raster/state.h"
 #include "shader/shader.h"
 
@@ -21,13 +22,27 @@ struct FragmentContext;
 /// rather than in every triangle, which on a mesh of small triangles was most of the kernel's
 /// stores (~700 bytes a quad). What a triangle does not write keeps what earlier triangles of
 /// the visit left, which depends only on the tile's commands, not on the thread.
+/// Deferred shading (tile_rasterizer.h) also keeps its state here: the fragment each pixel of
+/// the tile holds so far, shaded when the visit ends.
 struct KernelScratch {
     bool ready = false;  ///< quads zeroed
     union Quads {
         Quads() {}
         FragmentQuad q[MaxQuadBatch];
     } quads;
+    /// Deferred shading: the varyings of the last fragment written to each pixel of the tile
+    /// in this visit, component c of pixel (x, y) at varyings[(c * TileSize + y) * TileSize + x]
+    /// (x, y from the tile's first pixel), in the thread's storage (deferredVaryings); bit x
+    /// of written[y] says that the pixel holds one. Active from the visit's first deferred
+    /// triangle until finishTileVisit.
+    struct Deferred {
+        bool active = false;
+        int x0 = 0, y0 = 0;  ///< the tile's first pixel (window coordinates)
+        float* varyings = nullptr;
+        uint64_t written[TileSize] = {};
+    } deferred;
 };
+static_assert(TileSize <= 64, "KernelScratch::Deferred keeps a row of the tile in 64 bits");
 
 /// A build of the triangle kernel (tile_rasterizer.h).
 using TriangleKernel = int (*)(const FragmentContext&, const TriangleSetup&, const PixelRect&,
@@ -44,6 +59,9 @@ struct FragmentContext {
     bool writesDepth = false; ///< program->writesDepth()
     bool readsFragCoord = true;  ///< program->readsFragCoord()
     bool direct = false;         ///< program->directColor(directColor)
+    /// program->shadesLanes(), and it neither discards nor writes depth: on the kernel's path
+    /// for the common depth-tested state, shading is deferred to the end of the tile visit.
+    bool shadesLanes = false;
     /// direct, with replace-only fragment operations (no blending, every channel written, no
     /// gl_FragDepth): the rasterizer computes the colour itself and never calls fragment().
     bool directFast = false;

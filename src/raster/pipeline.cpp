@@ -694,7 +694,7 @@ void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool read
         const bool varyings =
             b.frag.layout.count > 0 && !(b.frag.directFast && b.frag.directColor.count == 0);
         uint64_t hidden = 0;
-        KernelScratch scratch;  // this tile visit's fragment quads
+        KernelScratch scratch;  // this tile visit's fragment quads and deferred fragments
         for (uint32_t ci = 0; ci < n; ++ci) {
             const Chunk& k = *chunks_[ci];
             const std::vector<uint32_t>& cmds = k.binner.tile(tx, ty);
@@ -727,14 +727,17 @@ void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool read
                             uint64_t(rasterizeTriangle(b.frag, k.triangles[i], rect, scratch));
                         break;
                     case CommandKind::Line:
+                        finishTileVisit(b.frag, scratch);  // deferred colours first
                         written += uint64_t(rasterizeLine(b.frag, k.lines[i], rect));
                         break;
                     case CommandKind::Point:
+                        finishTileVisit(b.frag, scratch);
                         written += uint64_t(rasterizePoint(b.frag, k.points[i], rect));
                         break;
                 }
             }
         }
+        finishTileVisit(b.frag, scratch);
         // The bound for the next batch, read while the tile is in cache.
         if (writeBounds) tileDepthBound_[t] = depthBound(*b.frag.framebuffer, rect);
         fragments.fetch_add(written, std::memory_order_relaxed);

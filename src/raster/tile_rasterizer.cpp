@@ -361,6 +361,51 @@ int rasterizePoint(const FragmentContext& ctx, const PointSetup& p, const PixelR
 
 // ---- The triangle kernel's builds (tile_rasterizer_simd.inc) and the choice between them.
 
+float* deferredVaryings(int components) {
+    // Zeroed when grown: a row of 16 pixels is shaded whole, pixels that hold no fragment
+    // included (their colours are not written), so every float read is initialised.
+    thread_local AlignedVector<float> storage;
+    const size_t n = size_t(std::max(components, 1)) * TileSize * TileSize;
+    if (storage.size() < n) storage.assign(n, 0.0f);
+    return storage.data();
+}
+
+void finishTileVisit(const FragmentContext& ctx, KernelScratch& scratch) {
+    KernelScratch::Deferred& d = scratch.deferred;
+    if (!d.active) return;
+    d.active = false;
+    Framebuffer& fb = *ctx.framebuffer;
+    const int components = ctx.layout.count;
+    FragmentLanes lanes;
+    alignas(64) uint32_t rgba[MaxLaneBatch];
+    static_assert(TileSize % MaxLaneBatch == 0);
+    for (int y = 0; y < TileSize; ++y) {
+        uint64_t bits = d.written[y];
+        if (!bits) continue;
+        d.written[y] = 0;
+        uint8_t* const row = fb.colorRow(d.y0 + y) + 4 * size_t(d.x0);
+        const float* const pixels = d.varyings + size_t(y) * TileSize;
+        while (bits) {
+            const int x = __builtin_ctzll(bits) & ~(MaxLaneBatch - 1);
+            const uint32_t mask = uint32_t(bits >> x) & ((1u << MaxLaneBatch) - 1);
+            bits &= ~(uint64_t((1u << MaxLaneBatch) - 1) << x);
+            for (int c = 0; c < components; ++c)
+                lanes.varyings[c] = pixels + size_t(c) * TileSize * TileSize + size_t(x);
+            lanes.count = 32 - __builtin_clz(mask);  // up to the last pixel that holds one
+            ctx.program->fragmentLanesRgba8(lanes, rgba);
+            uint8_t* const out = row + 4 * size_t(x);
+            if (mask == (1u << MaxLaneBatch) - 1) {
+                std::memcpy(out, rgba, sizeof rgba);
+                continue;
+            }
+            for (uint32_t m = mask; m; m &= m - 1) {
+                const int i = __builtin_ctz(m);
+                std::memcpy(out + 4 * i, rgba + i, 4);
+            }
+        }
+    }
+}
+
 namespace simd_scalar {
 TriangleKernel triangleKernel(const FragmentContext&, bool cases);
 }

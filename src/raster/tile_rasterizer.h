@@ -32,6 +32,22 @@ inline int rasterizeTriangle(const FragmentContext& ctx, const TriangleSetup& t,
     return (ctx.triangleKernel ? ctx.triangleKernel : selectTriangleKernel(ctx))(ctx, t, rect,
                                                                                  scratch);
 }
+/// Ends a tile visit (the commands of a batch in one tile, rasterized in order with one
+/// `scratch`): shades the fragments whose shading was deferred and writes their colours. Also
+/// due before anything else writes or reads the tile's colours in the visit (a line or a point
+/// command). Does nothing when there are none.
+///
+/// Deferred shading: a triangle drawn with the kernel's case for the common depth-tested state
+/// (test and writes on, D24S8, Less or LessEqual, no blending, every channel) by a program
+/// whose fragments are independent lanes (Program::shadesLanes) writes each fragment that
+/// passes the depth test as its depth and its varyings (into the tile's storage in
+/// KernelScratch); finishTileVisit then shades only the fragment each pixel kept, 16 pixels
+/// of a row at a time. A pixel's colour is the one the last fragment written to it gives, as
+/// when every fragment is shaded as it passes, since no other fragment operation reads it.
+void finishTileVisit(const FragmentContext& ctx, KernelScratch& scratch);
+/// The calling thread's storage for the deferred varyings of a tile, `components` floats per
+/// pixel (KernelScratch::Deferred); grown as needed, kept for the thread's life.
+float* deferredVaryings(int components);
 int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRect& rect);
 int rasterizePoint(const FragmentContext& ctx, const PointSetup& p, const PixelRect& rect);
 

@@ -258,7 +258,9 @@ struct VaryingPlan {
 // varyings; 3 or 4, one whose red, green, blue (and alpha) are varyings 0 .. Direct - 1, all
 // Smooth (a Gouraud colour: GouraudLambertProgram, lit fixed function, glColor arrays), whose
 // vertex values are held in registers with no branch per channel; 5, a program with
-// fragment() whose varyings are all Smooth and which reads no gl_FragCoord (BlinnPhongProgram).
+// fragment() whose varyings are all Smooth and which reads no gl_FragCoord; 6, such a program
+// whose fragments are independent lanes (Program::shadesLanes: BlinnPhongProgram), shaded
+// deferred (finishTileVisit in tile_rasterizer.h).
 template <bool Known, CompareFunc Func = CompareFunc::Less, DepthFormat Fmt = DepthFormat::D24S8,
           int Direct = 0>
 struct KernelCase {
@@ -270,7 +272,10 @@ struct KernelCase {
     static constexpr int smoothChannels = Direct == 3 || Direct == 4 ? Direct : 0;
     /// A program with fragment() whose varyings (one or more) are all Smooth and which reads
     /// no gl_FragCoord.
-    static constexpr bool smoothProgram = Direct == 5;
+    static constexpr bool smoothProgram = Direct == 5 || Direct == 6;
+    /// Fragments that pass the depth test write their depth and their varyings (the tile's
+    /// deferred storage); finishTileVisit shades what each pixel keeps.
+    static constexpr bool deferred = Direct == 6;
 };
 
 template <class K>
@@ -303,28 +308,33 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
     // 8-byte rows without a branch per lane; lanes outside the mask keep their values, and
     // pixels of the tile outside the scissor are written with what they hold. `stored` is the
     // quad's depth when the depth test loaded it (`haveStored`). Returns the lanes written.
-    auto writeQuad = [&](bool block, uint32_t mask, U4 keys, U4 stored, bool haveStored,
-                         U4 packed, int qx, int qy, size_t row0, size_t row1, uint8_t* crow0,
-                         uint8_t* crow1) SGL_SIMD_INLINE_LAMBDA {
+    // The depth part of writeQuad.
+    auto writeDepth = [&](bool block, uint32_t mask, U4 keys, U4 stored, bool haveStored, int qx,
+                          size_t row0, size_t row1) SGL_SIMD_INLINE_LAMBDA {
+        if (!depthWrite) return;
         if (block) [[likely]] {
             const auto lanes = (U4::splat(mask) & U4::of(1, 2, 4, 8)) != U4::splat(0);
             uint32_t* const d0 = depthBuf + row0 + size_t(qx);
             uint32_t* const d1 = depthBuf + row1 + size_t(qx);
-            if (depthWrite) {
-                if (!haveStored) stored = loadRows(d0, d1);
-                storeRows(select<uint32_t>(lanes, keys, stored), d0, d1);
-            }
+            if (!haveStored) stored = loadRows(d0, d1);
+            storeRows(select<uint32_t>(lanes, keys, stored), d0, d1);
+            return;
+        }
+        uint32_t k[4];
+        keys.store(k);
+        for (int i = 0; i < 4; ++i)
+            if (mask & (1u << i)) depthBuf[(i >> 1 ? row1 : row0) + size_t(qx + (i & 1))] = k[i];
+    };
+    auto writeQuad = [&](bool block, uint32_t mask, U4 keys, U4 stored, bool haveStored,
+                         U4 packed, int qx, int qy, size_t row0, size_t row1, uint8_t* crow0,
+                         uint8_t* crow1) SGL_SIMD_INLINE_LAMBDA {
+        writeDepth(block, mask, keys, stored, haveStored, qx, row0, row1);
+        if (block) [[likely]] {
+            const auto lanes = (U4::splat(mask) & U4::of(1, 2, 4, 8)) != U4::splat(0);
             uint8_t* const c0 = crow0 + 4 * size_t(qx);
             uint8_t* const c1 = crow1 + 4 * size_t(qx);
             storeRows(select<uint32_t>(lanes, packed, loadRows(c0, c1)), c0, c1);
             return popcount4(mask);
-        }
-        if (depthWrite) {
-            uint32_t k[4];
-            keys.store(k);
-            for (int i = 0; i < 4; ++i)
-                if (mask & (1u << i))
-                    depthBuf[(i >> 1 ? row1 : row0) + size_t(qx + (i & 1))] = k[i];
         }
         uint32_t px[4];
         packed.store(px);
@@ -366,6 +376,17 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
         bool block;
     } pending[MaxQuadBatch];
     int batched = 0;
+
+    // Deferred shading: the tile's storage, taken at the visit's first deferred triangle.
+    KernelScratch::Deferred& deferred = scratch.deferred;
+    if constexpr (K::deferred) {
+        if (!deferred.active) {
+            deferred.active = true;
+            deferred.x0 = rect.x0 & ~(TileSize - 1);
+            deferred.y0 = rect.y0 & ~(TileSize - 1);
+            deferred.varyings = deferredVaryings(ctx.layout.count);
+        }
+    }
 
     const D4 invArea2 = D4::splat(t.invArea2);
     const D4 z0 = D4::splat(t.z[0]), dz1 = D4::splat(t.z[1] - t.z[0]),
@@ -468,6 +489,24 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
         if (persp) {
             p1 = convert<float>(l1 * w1 / q);
             p2 = convert<float>(l2 * w2 / q);
+        }
+        if constexpr (K::deferred) {
+            // The depth now, for the fragments after this one; the varyings (plan.apply's
+            // values) into the pixels' deferred storage, lane by lane as the colour would be.
+            writeDepth(block, mask, keys, stored, pretest, qx, row.row0, row.row1);
+            const auto lanes = (U4::splat(mask) & U4::of(1, 2, 4, 8)) != U4::splat(0);
+            const int x = qx - deferred.x0, y = qy - deferred.y0;  // even, below TileSize - 1
+            float* const g = deferred.varyings + size_t(y) * TileSize + size_t(x);
+            for (int v = 0; v < plan.count; ++v) {
+                float* const r0 = g + size_t(v) * TileSize * TileSize;
+                const F4 value = plan.base4[v] + p1 * plan.d14[v] + p2 * plan.d24[v];
+                storeRows(select<uint32_t>(lanes, bitcast<uint32_t>(value),
+                                           loadRows(r0, r0 + TileSize)),
+                          r0, r0 + TileSize);
+            }
+            deferred.written[y] |= uint64_t(mask & 3u) << x;
+            deferred.written[y + 1] |= uint64_t(mask >> 2) << x;
+            return popcount4(mask);
         }
         if (linear) {
             s1 = convert<float>(l1);
@@ -696,6 +735,7 @@ TriangleKernel commonCase(int direct) {
         case 3: return rasterizeTriangleBuild<KernelCase<true, F, D24, 3>>;
         case 4: return rasterizeTriangleBuild<KernelCase<true, F, D24, 4>>;
         case 5: return rasterizeTriangleBuild<KernelCase<true, F, D24, 5>>;
+        case 6: return rasterizeTriangleBuild<KernelCase<true, F, D24, 6>>;
         default: return rasterizeTriangleBuild<KernelCase<true, F, D24, 0>>;
     }
 }
@@ -716,7 +756,7 @@ TriangleKernel triangleKernel(const FragmentContext& ctx, bool cases) {
             if (smooth) direct = dc.count;
         }
         if (direct == 0 && ctx.allSmooth && ctx.layout.count > 0 && !ctx.readsFragCoord)
-            direct = 5;
+            direct = ctx.shadesLanes ? 6 : 5;
         switch (ctx.state->depthFunc) {
             case CompareFunc::Less: return commonCase<CompareFunc::Less>(direct);
             case CompareFunc::LessEqual: return commonCase<CompareFunc::LessEqual>(direct);

@@ -75,13 +75,15 @@ struct LitVertexInput {
 void litVertices(const LitVertexInput& in, const VertexLaneBatch& batch, int count, VertexOut* out);
 
 // Writes gl_FragColor of quads[0 .. count) as BlinnPhongProgram::fragment does (or, for
-// blinnPhongQuadsRgba8, its RGBA8 bytes as floatToUnorm8 gives them into rgba); writes
+// blinnPhongQuadsRgba8, its RGBA8 bytes as floatToUnorm8 gives them into rgba, and those of
+// the lanes for blinnPhongLanesRgba8: rgba must hold MaxLaneBatch words); writes
 // out[0 .. count) as the `stage` program's vertex() does; writes out[0 .. count)'s
 // gl_Position and primary colour (varyings 0-3) as FixedFunctionProgram::vertex does.
 namespace simd_vector {
 void blinnPhongQuads(const BlinnPhongProgram& p, FragmentQuad* quads, int count);
 void blinnPhongQuadsRgba8(const BlinnPhongProgram& p, FragmentQuad* quads, int count,
                           uint32_t (*rgba)[4]);
+void blinnPhongLanesRgba8(const BlinnPhongProgram& p, const FragmentLanes& lanes, uint32_t* rgba);
 void vertexLanes(VertexStage stage, const VertexLaneInput& in, const VertexLaneBatch& batch,
                  int count, VertexOut* out);
 void litVertexLanes(const LitVertexInput& in, const VertexLaneBatch& batch, int count,
@@ -91,6 +93,7 @@ namespace simd_avx2 {
 void blinnPhongQuads(const BlinnPhongProgram& p, FragmentQuad* quads, int count);
 void blinnPhongQuadsRgba8(const BlinnPhongProgram& p, FragmentQuad* quads, int count,
                           uint32_t (*rgba)[4]);
+void blinnPhongLanesRgba8(const BlinnPhongProgram& p, const FragmentLanes& lanes, uint32_t* rgba);
 void vertexLanes(VertexStage stage, const VertexLaneInput& in, const VertexLaneBatch& batch,
                  int count, VertexOut* out);
 void litVertexLanes(const LitVertexInput& in, const VertexLaneBatch& batch, int count,
@@ -100,6 +103,7 @@ namespace simd_avx512 {
 void blinnPhongQuads(const BlinnPhongProgram& p, FragmentQuad* quads, int count);
 void blinnPhongQuadsRgba8(const BlinnPhongProgram& p, FragmentQuad* quads, int count,
                           uint32_t (*rgba)[4]);
+void blinnPhongLanesRgba8(const BlinnPhongProgram& p, const FragmentLanes& lanes, uint32_t* rgba);
 void vertexLanes(VertexStage stage, const VertexLaneInput& in, const VertexLaneBatch& batch,
                  int count, VertexOut* out);
 void litVertexLanes(const LitVertexInput& in, const VertexLaneBatch& batch, int count,

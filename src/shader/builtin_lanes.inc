@@ -168,13 +168,14 @@ SGL_SIMD_INLINE typename Wide<N>::I unorm8(F<N> x) {
     return __builtin_convertvector((c * splat<N>(255.0f) + big) - big, typename Wide<N>::I);
 }
 
-// `bytesOut`: null, gl_FragColor of each quad; else its RGBA8 bytes, lane i at bytesOut[quad][i].
+// BlinnPhongProgram::fragment's red, green and blue of N lanes, from the eye position
+// (in[0..2]) and the eye normal (in[3..5]).
 template <int N>
-SGL_SIMD_INLINE void blinnPhong(const BlinnPhongProgram& p, FragmentQuad* quads,
-                                uint32_t (*bytesOut)[4] = nullptr) {
+SGL_SIMD_INLINE void blinnPhongChannels(const BlinnPhongProgram& p, const F<N> (&in)[6],
+                                        F<N> (&ch)[3]) {
     const F<N> zero = splat<N>(0.0f);
-    const V3<N> pEye{load<N>(quads, 0), load<N>(quads, 1), load<N>(quads, 2)};
-    const V3<N> n = safeNormalize<N>({load<N>(quads, 3), load<N>(quads, 4), load<N>(quads, 5)});
+    const V3<N> pEye{in[0], in[1], in[2]};
+    const V3<N> n = safeNormalize<N>({in[3], in[4], in[5]});
     // lambert(): I * max(0, N.L) / r^2 with r^2 clamped away from 0.
     const V3<N> d{splat<N>(p.light.positionEye.x) - pEye.x, splat<N>(p.light.positionEye.y) - pEye.y,
                   splat<N>(p.light.positionEye.z) - pEye.z};
@@ -195,13 +196,28 @@ SGL_SIMD_INLINE void blinnPhong(const BlinnPhongProgram& p, FragmentQuad* quads,
         for (int i = 0; i < N; ++i) lobe[i] = std::pow(nh[i], p.shininess);
     }
     const F<N> sp = nl > zero ? intensity * lobe / r2 : zero;
-    const F<N> ch[3] = {splat<N>(p.ka.x) + splat<N>(p.kd.x) * diffuse + splat<N>(p.ks.x) * sp,
-                        splat<N>(p.ka.y) + splat<N>(p.kd.y) * diffuse + splat<N>(p.ks.y) * sp,
-                        splat<N>(p.ka.z) + splat<N>(p.kd.z) * diffuse + splat<N>(p.ks.z) * sp};
-    if (bytesOut) {  // alpha 1: byte 255
-        using I = typename Wide<N>::I;
-        const I packed = unorm8<N>(ch[0]) | (unorm8<N>(ch[1]) << 8) | (unorm8<N>(ch[2]) << 16) |
-                         (I{} + int32_t(0xff000000u));
+    ch[0] = splat<N>(p.ka.x) + splat<N>(p.kd.x) * diffuse + splat<N>(p.ks.x) * sp;
+    ch[1] = splat<N>(p.ka.y) + splat<N>(p.kd.y) * diffuse + splat<N>(p.ks.y) * sp;
+    ch[2] = splat<N>(p.ka.z) + splat<N>(p.kd.z) * diffuse + splat<N>(p.ks.z) * sp;
+}
+
+// The RGBA8 bytes of the channels (alpha 1: byte 255).
+template <int N>
+SGL_SIMD_INLINE typename Wide<N>::I packRgba8(const F<N> (&ch)[3]) {
+    using I = typename Wide<N>::I;
+    return unorm8<N>(ch[0]) | (unorm8<N>(ch[1]) << 8) | (unorm8<N>(ch[2]) << 16) |
+           (I{} + int32_t(0xff000000u));
+}
+
+// `bytesOut`: null, gl_FragColor of each quad; else its RGBA8 bytes, lane i at bytesOut[quad][i].
+template <int N>
+SGL_SIMD_INLINE void blinnPhong(const BlinnPhongProgram& p, FragmentQuad* quads,
+                                uint32_t (*bytesOut)[4] = nullptr) {
+    F<N> in[6], ch[3];
+    for (int c = 0; c < 6; ++c) in[c] = load<N>(quads, c);
+    blinnPhongChannels<N>(p, in, ch);
+    if (bytesOut) {
+        const typename Wide<N>::I packed = packRgba8<N>(ch);
         for (int j = 0; j < N / 4; ++j) {
             const F<4> lanes = quadLanes<N>((F<N>)packed, j);  // a bitcast: lanes moved whole
             std::memcpy(bytesOut[j], &lanes, sizeof lanes);
@@ -414,6 +430,32 @@ __attribute__((flatten)) void blinnPhongQuads(const BlinnPhongProgram& p, Fragme
     for (; count >= 2; count -= 2, quads += 2) blinnPhong<8>(p, quads);
 #endif
     for (; count > 0; --count, ++quads) blinnPhong<4>(p, quads);
+}
+
+// Lanes first .. first + N of the FragmentLanes.
+template <int N>
+SGL_SIMD_INLINE void blinnPhongLanes(const BlinnPhongProgram& p, const FragmentLanes& lanes,
+                                     int first, uint32_t* rgba) {
+    F<N> in[6], ch[3];
+    for (int c = 0; c < 6; ++c) std::memcpy(&in[c], lanes.varyings[c] + first, sizeof(F<N>));
+    blinnPhongChannels<N>(p, in, ch);
+    const typename Wide<N>::I packed = packRgba8<N>(ch);
+    std::memcpy(rgba + first, &packed, sizeof packed);
+}
+
+// All MaxLaneBatch lanes are computed (they are readable), in the widest vectors of the build;
+// `rgba` has room for MaxLaneBatch words.
+__attribute__((flatten)) void blinnPhongLanesRgba8(const BlinnPhongProgram& p,
+                                                  const FragmentLanes& lanes, uint32_t* rgba) {
+    static_assert(MaxLaneBatch == 16);
+#if defined(__AVX512F__)
+    blinnPhongLanes<16>(p, lanes, 0, rgba);
+#elif defined(__AVX__)
+    blinnPhongLanes<8>(p, lanes, 0, rgba);
+    if (lanes.count > 8) blinnPhongLanes<8>(p, lanes, 8, rgba);
+#else
+    for (int first = 0; first < lanes.count; first += 4) blinnPhongLanes<4>(p, lanes, first, rgba);
+#endif
 }
 
 __attribute__((flatten)) void blinnPhongQuadsRgba8(const BlinnPhongProgram& p,

@@ -207,6 +207,10 @@ bool BlinnPhongProgram::fragmentQuadsRgba8(FragmentQuad* quads, int count,
     return true;
 }
 
+void BlinnPhongProgram::fragmentLanesRgba8(const FragmentLanes& lanes, uint32_t* rgba) const {
+    selectBuild(SGL_LANE_BUILDS(blinnPhongLanesRgba8))(*this, lanes, rgba);
+}
+
 void DepthViewProgram::vertex(const VertexAttribs& in, uint32_t index, VertexOut& out) const {
     out.gl_Position = position(xf, in, index);
 }

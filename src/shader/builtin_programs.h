@@ -114,6 +114,10 @@ public:
     /// The same lanes, their colours converted to RGBA8 in the lanes (true).
     bool fragmentQuadsRgba8(FragmentQuad* quads, int count, uint32_t (*rgba)[4]) const override;
     bool readsFragCoord() const override { return false; }
+    /// A lane's colour is a function of its eye position and normal: shaded in 16 lanes (or
+    /// 8, 4) of any fragments, `rgba` with room for MaxLaneBatch words.
+    bool shadesLanes() const override { return true; }
+    void fragmentLanesRgba8(const FragmentLanes& lanes, uint32_t* rgba) const override;
 };
 
 /// Grey = window depth gl_FragCoord.z, or, when linearize is set, the eye distance (1 / w_clip

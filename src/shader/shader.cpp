@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "shader/shader.h"
 
+#include <algorithm>
 #include <cstring>
 
 namespace sgl {
@@ -18,6 +19,32 @@ bool Program::fragmentQuadsRgba8(FragmentQuad* quads, int count, uint32_t (*rgba
     (void)rgba;
     fragmentQuads(quads, count);
     return false;
+}
+
+void Program::fragmentLanesRgba8(const FragmentLanes& lanes, uint32_t* rgba) const {
+    // Lanes 4q .. 4q + 3 as quad q: the program reads nothing that ties a quad's lanes.
+    FragmentQuad quads[MaxLaneBatch / 4];
+    const int count = std::clamp(lanes.count, 0, MaxLaneBatch);
+    const int n = (count + 3) / 4;
+    const int varyings = std::clamp(layout().count, 0, MaxVaryings);
+    for (int q = 0; q < n; ++q) {
+        FragmentQuad& quad = quads[q];
+        for (int c = 0; c < varyings; ++c)
+            for (int i = 0; i < 4; ++i) quad.varyings[c][i] = lanes.varyings[c][4 * q + i];
+        for (int i = 0; i < 4; ++i) quad.gl_FragColor[i] = vec4(0.0f);
+        quad.mask = 0xfu;
+    }
+    uint32_t bytes[MaxLaneBatch / 4][4];
+    const bool direct = n > 0 && fragmentQuadsRgba8(quads, n, bytes);
+    for (int i = 0; i < count; ++i) {
+        if (direct) {
+            rgba[i] = bytes[i / 4][i % 4];
+            continue;
+        }
+        const vec4& c = quads[i / 4].gl_FragColor[i % 4];
+        rgba[i] = uint32_t(floatToUnorm8(c.x)) | uint32_t(floatToUnorm8(c.y)) << 8 |
+                  uint32_t(floatToUnorm8(c.z)) << 16 | uint32_t(floatToUnorm8(c.w)) << 24;
+    }
 }
 
 namespace {

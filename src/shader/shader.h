@@ -110,6 +110,17 @@ struct FragmentQuad {
 
 /// Most quads the rasterizer hands to Program::fragmentQuads at once.
 constexpr int MaxQuadBatch = 4;
+/// Most fragments the rasterizer hands to Program::fragmentLanesRgba8 at once.
+constexpr int MaxLaneBatch = 16;
+
+/// Fragments shaded one per lane, each on its own (Program::shadesLanes): they may be of
+/// different primitives and anywhere in the window.
+struct FragmentLanes {
+    /// varyings[c][i]: component c of lane i, interpolated per Program::layout. MaxLaneBatch
+    /// floats of each component are readable; lanes from `count` on are not shaded.
+    const float* varyings[MaxVaryings];
+    int count = 0;  ///< 1 .. MaxLaneBatch
+};
 /// Most vertices the vertex stage hands to Program::vertices at once.
 constexpr int MaxVertexBatch = 16;
 
@@ -163,9 +174,20 @@ public:
     /// quads as fragmentQuads does and returns false (the default), or leaves gl_FragColor
     /// unwritten, sets rgba[q][i] to the bytes of the gl_FragColor fragment() gives lane i
     /// of quad q (r, g, b, a in bytes 0-3 of the little-endian word, each 0 for NaN and
-    /// c <= 0, 255 for c >= 1, else nearbyint(c * 255): floatToUnorm8 of raster/framebuffer.h)
+    /// c <= 0, 255 for c >= 1, else nearbyint(c * 255): floatToUnorm8 of math/vec.h)
     /// and returns true. Either way quads[q].mask is fragment()'s.
     virtual bool fragmentQuadsRgba8(FragmentQuad* quads, int count, uint32_t (*rgba)[4]) const;
+    /// True when the colour fragment() gives a lane depends on that lane's varyings alone: it
+    /// reads no derivative, gl_FragCoord, gl_FrontFacing or window position, never discards
+    /// and writes no depth. The rasterizer may then shade only the fragment that each pixel
+    /// keeps, after the others are hidden, through fragmentLanesRgba8, and never call
+    /// fragment() (raster/tile_rasterizer.h, deferred shading).
+    virtual bool shadesLanes() const { return false; }
+    /// For a program that shadesLanes(): sets rgba[i] to the RGBA8 bytes (as
+    /// fragmentQuadsRgba8's) of the colour fragment() gives lane i, for i < lanes.count;
+    /// `rgba` has room for MaxLaneBatch words, and those past the count may be written too.
+    /// The default shades the lanes as quads through fragmentQuadsRgba8.
+    virtual void fragmentLanesRgba8(const FragmentLanes& lanes, uint32_t* rgba) const;
 
     /// True when fragment() writes gl_FragDepth (disables early depth testing).
     virtual bool writesDepth() const { return false; }
