@@ -153,8 +153,12 @@ constexpr uint32_t ElementChunk = 1 << 14;
 
 /// The dense numbering, in parallel: slots[i] = index - lo (OutOfRangeSlot past the arrays),
 /// and used[slot] = 1 for every slot some element names. Two threads may mark the same slot;
-/// they store the same value, and a slot already marked is not stored again, so a line that
-/// both read stays shared.
+/// they store the same value. The mark is stored whether or not the slot holds one already:
+/// a mesh names each vertex about six times, so a test first is a branch taken at random
+/// about one time in six. Without it the bunny's 1080p black frame took 8.95 -> 8.51 ms on
+/// one thread and 4.71 -> 4.52 ms on two (medians of 7 and 5 interleaved runs, 2026-12-25,
+/// Zen 5): the lines both threads would mark (the few vertices of two chunks) are not worth
+/// keeping clean.
 template <typename T>
 void markDense(const void* indices, size_t first, uint32_t count, uint32_t vertexCount, uint32_t lo,
                std::vector<uint32_t>& slots, std::vector<uint8_t>& used, ThreadPool& pool) {
@@ -175,8 +179,7 @@ void markDense(const void* indices, size_t first, uint32_t count, uint32_t verte
             }
             const uint32_t slot = index - base;
             out[i] = slot;
-            std::atomic_ref<uint8_t> mark(marks[slot]);
-            if (!mark.load(std::memory_order_relaxed)) mark.store(1, std::memory_order_relaxed);
+            std::atomic_ref<uint8_t>(marks[slot]).store(1, std::memory_order_relaxed);
         }
     });
 }
