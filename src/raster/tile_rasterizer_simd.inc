@@ -468,8 +468,17 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
             mask &= depthPass(depthFunc, keys, stored);
             // A constant colour costs less to write back unchanged (the lanes' selects keep
             // what the quad holds) than a branch on whether any lane passed, which a closed
-            // mesh's hidden back faces make unpredictable (bunny black -4%).
-            if (!K::directConstant && !mask) return 0;
+            // mesh's hidden back faces make unpredictable (bunny black -4%). So does a Gouraud
+            // colour once its vertex values are read (at the triangle's first quad that
+            // passes; a triangle hidden in the tile still never reads them): bunny lambert
+            // 11.23 -> 10.77 ms a 1080p frame on one thread, the 640x480 sphere 35.5 -> 35.2
+            // (5 interleaved runs, 2026-12-25, Zen 5; without the early return at all, the
+            // sphere's hidden triangles read their vertices: 35.9).
+            if constexpr (K::smoothChannels > 0) {
+                if (!colorReady && !mask) return 0;
+            } else if (!K::directConstant && !mask) {
+                return 0;
+            }
         }
 
         // Perspective-correct weights w_k = l_k / w_clip,k / sum_j l_j / w_clip,j (only
