@@ -31,18 +31,19 @@ struct KernelScratch {
         FragmentQuad q[MaxQuadBatch];
     } quads;
     /// Deferred shading: the varyings of the last fragment written to each pixel of the tile
-    /// in this visit, component c of pixel (x, y) at varyings[(c * TileSize + y) * TileSize + x]
-    /// (x, y from the tile's first pixel), in the thread's storage (deferredVaryings); bit x
-    /// of written[y] says that the pixel holds one. Active from the visit's first deferred
+    /// in this visit, in the thread's storage (deferredVaryings), quad by quad as the kernel
+    /// writes them: component c of lane i of the quad in column x, row y of the tile's quads
+    /// at varyings[c * TileSize^2 + 4 (y * TileSize / 2 + x) + i]. Bit 4 (x % 16) + i of
+    /// written[y][x / 16] says that the pixel holds one. Active from the visit's first deferred
     /// triangle until finishTileVisit.
     struct Deferred {
         bool active = false;
         int x0 = 0, y0 = 0;  ///< the tile's first pixel (window coordinates)
         float* varyings = nullptr;
-        uint64_t written[TileSize] = {};
+        uint64_t written[TileSize / 2][TileSize / 32] = {};
     } deferred;
 };
-static_assert(TileSize <= 64, "KernelScratch::Deferred keeps a row of the tile in 64 bits");
+static_assert(TileSize % 32 == 0, "KernelScratch::Deferred keeps 16 quads in 64 bits");
 
 /// A build of the triangle kernel (tile_rasterizer.h).
 using TriangleKernel = int (*)(const FragmentContext&, const TriangleSetup&, const PixelRect&,

@@ -362,7 +362,7 @@ int rasterizePoint(const FragmentContext& ctx, const PointSetup& p, const PixelR
 // ---- The triangle kernel's builds (tile_rasterizer_simd.inc) and the choice between them.
 
 float* deferredVaryings(int components) {
-    // Zeroed when grown: a row of 16 pixels is shaded whole, pixels that hold no fragment
+    // Zeroed when grown: four quads are shaded whole, pixels that hold no fragment
     // included (their colours are not written), so every float read is initialised.
     thread_local AlignedVector<float> storage;
     const size_t n = size_t(std::max(components, 1)) * TileSize * TileSize;
@@ -378,29 +378,43 @@ void finishTileVisit(const FragmentContext& ctx, KernelScratch& scratch) {
     const int components = ctx.layout.count;
     FragmentLanes lanes;
     alignas(64) uint32_t rgba[MaxLaneBatch];
-    static_assert(TileSize % MaxLaneBatch == 0);
-    for (int y = 0; y < TileSize; ++y) {
-        uint64_t bits = d.written[y];
-        if (!bits) continue;
-        d.written[y] = 0;
-        uint8_t* const row = fb.colorRow(d.y0 + y) + 4 * size_t(d.x0);
-        const float* const pixels = d.varyings + size_t(y) * TileSize;
-        while (bits) {
-            const int x = __builtin_ctzll(bits) & ~(MaxLaneBatch - 1);
-            const uint32_t mask = uint32_t(bits >> x) & ((1u << MaxLaneBatch) - 1);
-            bits &= ~(uint64_t((1u << MaxLaneBatch) - 1) << x);
-            for (int c = 0; c < components; ++c)
-                lanes.varyings[c] = pixels + size_t(c) * TileSize * TileSize + size_t(x);
-            lanes.count = 32 - __builtin_clz(mask);  // up to the last pixel that holds one
-            ctx.program->fragmentLanesRgba8(lanes, rgba);
-            uint8_t* const out = row + 4 * size_t(x);
-            if (mask == (1u << MaxLaneBatch) - 1) {
-                std::memcpy(out, rgba, sizeof rgba);
-                continue;
-            }
-            for (uint32_t m = mask; m; m &= m - 1) {
-                const int i = __builtin_ctz(m);
-                std::memcpy(out + 4 * i, rgba + i, 4);
+    // Four quads side by side (8 x 2 pixels) at a time: their 16 lanes are consecutive.
+    static_assert(MaxLaneBatch == 16);
+    constexpr int Quads = TileSize / 2;
+    for (int y = 0; y < Quads; ++y) {
+        // The quads' two pixel rows (the upper one only where the framebuffer has it: lanes 2
+        // and 3 hold fragments only there).
+        const int py = d.y0 + 2 * y;
+        uint8_t* const row0 = fb.colorRow(py) + 4 * size_t(d.x0);
+        uint8_t* const row1 = py + 1 < fb.height() ? fb.colorRow(py + 1) + 4 * size_t(d.x0) : row0;
+        for (int half = 0; half < Quads / 16; ++half) {
+            uint64_t bits = d.written[y][half];
+            if (!bits) continue;
+            d.written[y][half] = 0;
+            while (bits) {
+                const int bit = __builtin_ctzll(bits) & ~15;
+                const uint32_t mask = uint32_t(bits >> bit) & 0xffffu;
+                bits &= ~(uint64_t(0xffff) << bit);
+                const int x = 16 * half + bit / 4;  // the first of the four quads
+                const float* const quads = d.varyings + 4 * size_t(y * Quads + x);
+                for (int c = 0; c < components; ++c)
+                    lanes.varyings[c] = quads + size_t(c) * TileSize * TileSize;
+                lanes.count = 32 - __builtin_clz(mask);  // up to the last lane that holds one
+                ctx.program->fragmentLanesRgba8(lanes, rgba);
+                for (int q = 0; q < 4; ++q) {
+                    const uint32_t m = (mask >> (4 * q)) & 0xfu;
+                    if (!m) continue;  // (a quad with a fragment has its first column inside)
+                    uint8_t* const p0 = row0 + 8 * size_t(x + q);
+                    uint8_t* const p1 = row1 + 8 * size_t(x + q);
+                    const uint32_t* const c = rgba + 4 * q;
+                    if (m == 0xfu) {  // lanes 0, 1 on the lower row, 2, 3 above
+                        std::memcpy(p0, c, 8);
+                        std::memcpy(p1, c + 2, 8);
+                        continue;
+                    }
+                    for (int i = 0; i < 4; ++i)
+                        if (m & (1u << i)) std::memcpy((i < 2 ? p0 : p1) + 4 * (i & 1), c + i, 4);
+                }
             }
         }
     }

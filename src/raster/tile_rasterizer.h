@@ -41,8 +41,8 @@ inline int rasterizeTriangle(const FragmentContext& ctx, const TriangleSetup& t,
 /// (test and writes on, D24S8, Less or LessEqual, no blending, every channel) by a program
 /// whose fragments are independent lanes (Program::shadesLanes) writes each fragment that
 /// passes the depth test as its depth and its varyings (into the tile's storage in
-/// KernelScratch); finishTileVisit then shades only the fragment each pixel kept, 16 pixels
-/// of a row at a time. A pixel's colour is the one the last fragment written to it gives, as
+/// KernelScratch); finishTileVisit then shades only the fragment each pixel kept, four quads
+/// (16 lanes) at a time. A pixel's colour is the one the last fragment written to it gives, as
 /// when every fragment is shaded as it passes, since no other fragment operation reads it.
 void finishTileVisit(const FragmentContext& ctx, KernelScratch& scratch);
 /// The calling thread's storage for the deferred varyings of a tile, `components` floats per

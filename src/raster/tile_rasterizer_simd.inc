@@ -504,17 +504,16 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
             // values) into the pixels' deferred storage, lane by lane as the colour would be.
             writeDepth(block, mask, keys, stored, pretest, qx, row.row0, row.row1);
             const auto lanes = (U4::splat(mask) & U4::of(1, 2, 4, 8)) != U4::splat(0);
-            const int x = qx - deferred.x0, y = qy - deferred.y0;  // even, below TileSize - 1
-            float* const g = deferred.varyings + size_t(y) * TileSize + size_t(x);
+            // The quad's column and row in the tile (quads start at even coordinates).
+            const int x = (qx - deferred.x0) >> 1, y = (qy - deferred.y0) >> 1;
+            constexpr int Quads = TileSize / 2;
+            float* const g = deferred.varyings + 4 * size_t(y * Quads + x);
             for (int v = 0; v < plan.count; ++v) {
-                float* const r0 = g + size_t(v) * TileSize * TileSize;
+                float* const lanesOf = g + size_t(v) * TileSize * TileSize;
                 const F4 value = plan.base4[v] + p1 * plan.d14[v] + p2 * plan.d24[v];
-                storeRows(select<uint32_t>(lanes, bitcast<uint32_t>(value),
-                                           loadRows(r0, r0 + TileSize)),
-                          r0, r0 + TileSize);
+                select<float>(lanes, value, F4::load(lanesOf)).store(lanesOf);
             }
-            deferred.written[y] |= uint64_t(mask & 3u) << x;
-            deferred.written[y + 1] |= uint64_t(mask >> 2) << x;
+            deferred.written[y][x >> 4] |= uint64_t(mask) << (4 * (x & 15));
             return popcount4(mask);
         }
         if (linear) {
