@@ -339,6 +339,16 @@ void dumpCounts(const std::string& name, const Framebuffer& fb) {
     if (!s) std::fprintf(stderr, "dumpCounts: %s\n", s.error().toString().c_str());
 }
 
+void readPixels(const Framebuffer& fb, std::vector<uint8_t>& color, std::vector<uint32_t>& depth) {
+    const bool hasDepth = fb.depthFormat() != DepthFormat::None;
+    for (int y = 0; y < fb.height(); ++y)
+        for (int x = 0; x < fb.width(); ++x) {
+            const uint8_t* p = fb.color(x, y);
+            color.insert(color.end(), p, p + 4);
+            depth.push_back(hasDepth ? fb.depthKey(x, y) : 0u);
+        }
+}
+
 int countRed(const Framebuffer& fb, uint8_t r) {
     int n = 0;
     for (int y = 0; y < fb.height(); ++y)

@@ -195,4 +195,8 @@ void dumpCounts(const std::string& name, const Framebuffer& fb);
 /// Number of pixels with red channel r (the "hit count" of additive tests).
 int countRed(const Framebuffer& fb, uint8_t r);
 
+/// Appends every pixel's RGBA bytes and depth key (0 without a depth buffer), row by row from
+/// the bottom, to `color` and `depth`: what tests compare between two renderings.
+void readPixels(const Framebuffer& fb, std::vector<uint8_t>& color, std::vector<uint32_t>& depth);
+
 }  // namespace sgl::harness

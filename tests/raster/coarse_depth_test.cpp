@@ -76,11 +76,7 @@ Result render(const Scene& sc, bool split) {
         out.fragments += s->fragments;
         out.hidden += s->hiddenInTile;
     }
-    for (int y = 0; y < H; ++y)
-        for (int x = 0; x < W; ++x) {
-            out.color.insert(out.color.end(), fb.color(x, y), fb.color(x, y) + 4);
-            out.depth.push_back(fb.depthKey(x, y));
-        }
+    harness::readPixels(fb, out.color, out.depth);
     return out;
 }
 

@@ -16,6 +16,7 @@
 
 #include "raster/pipeline.h"
 #include "raster/tile_rasterizer.h"
+#include "reference_raster.h"
 #include "shader/builtin_programs.h"
 #include "util/simd_target.h"
 
@@ -149,44 +150,22 @@ Rendered render(const Scene& sc, const Program& program, int threads) {
     EXPECT_TRUE(s.ok());
     Rendered out;
     if (s.ok()) out.fragments = s->fragments;
-    for (int y = 0; y < H; ++y)
-        for (int x = 0; x < W; ++x) {
-            const uint8_t* p = fb.color(x, y);
-            out.color.insert(out.color.end(), p, p + 4);
-            out.depth.push_back(fb.depthKey(x, y));
-        }
+    harness::readPixels(fb, out.color, out.depth);
     return out;
 }
 
 std::vector<Scene> scenes() {
     std::vector<Scene> v;
     for (CompareFunc f : {CompareFunc::Less, CompareFunc::LessEqual}) {
-        Scene s;
-        s.func = f;
-        v.push_back(s);
-        s.twice = true;
-        v.push_back(s);
-        s = {};
-        s.func = f;
-        s.curve = true;
-        s.twice = true;
-        v.push_back(s);
+        v.push_back({.func = f});
+        v.push_back({.func = f, .twice = true});
+        v.push_back({.func = f, .twice = true, .curve = true});
     }
-    Scene s;
-    s.manyBatches = true;
-    v.push_back(s);
-    s = {};
-    s.scissor = true;
-    v.push_back(s);
-    for (PolygonMode m : {PolygonMode::Line, PolygonMode::Point}) {
-        s = {};
-        s.back = m;
-        v.push_back(s);
-    }
-    s = {};
-    s.yUp = true;
-    s.twice = true;
-    v.push_back(s);
+    v.push_back({.manyBatches = true});
+    v.push_back({.scissor = true});
+    v.push_back({.back = PolygonMode::Line});
+    v.push_back({.back = PolygonMode::Point});
+    v.push_back({.twice = true, .yUp = true});
     return v;
 }
 

@@ -231,11 +231,7 @@ Drawn draw(CullMode cull, FrontFace ff) {
     const auto s = r.draw(fb, st, prog, attribs, dc);
     EXPECT_TRUE(s.ok());
     if (s.ok()) out.stats = *s;
-    for (int y = 0; y < H; ++y)
-        for (int x = 0; x < W; ++x) {
-            out.color.insert(out.color.end(), fb.color(x, y), fb.color(x, y) + 4);
-            out.depth.push_back(fb.depthKey(x, y));
-        }
+    harness::readPixels(fb, out.color, out.depth);
     return out;
 }
 

@@ -156,12 +156,7 @@ Rendered render(const Scene& sc) {
     EXPECT_TRUE(s.ok());
     Rendered out;
     if (s.ok()) out.fragments = s->fragments;
-    for (int y = 0; y < H; ++y)
-        for (int x = 0; x < W; ++x) {
-            const uint8_t* p = fb.color(x, y);
-            out.color.insert(out.color.end(), p, p + 4);
-            out.depth.push_back(sc.format != DepthFormat::None ? fb.depthKey(x, y) : 0u);
-        }
+    harness::readPixels(fb, out.color, out.depth);
     return out;
 }
 

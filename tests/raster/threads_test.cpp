@@ -79,12 +79,7 @@ Rendered render(ThreadPool& pool) {
         EXPECT_TRUE(s.ok());
         if (s.ok()) out.stats.fragments += s->fragments;
     }
-    for (int y = 0; y < H; ++y)
-        for (int x = 0; x < W; ++x) {
-            const uint8_t* p = fb.color(x, y);
-            out.color.insert(out.color.end(), p, p + 4);
-            out.depth.push_back(fb.depthKey(x, y));
-        }
+    harness::readPixels(fb, out.color, out.depth);
     return out;
 }
 
