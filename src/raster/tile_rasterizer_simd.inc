@@ -303,12 +303,7 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
     const bool readsFragCoord = !K::smoothProgram && ctx.readsFragCoord;
     const int directCount = K::directConstant ? 0 : dc.count;
 
-    // Depth and colour writes of the lanes in `mask`. A quad inside `rect` (`block`: the tile
-    // this thread owns, within the framebuffer) is read, merged by lane and written back as two
-    // 8-byte rows without a branch per lane; lanes outside the mask keep their values, and
-    // pixels of the tile outside the scissor are written with what they hold. `stored` is the
-    // quad's depth when the depth test loaded it (`haveStored`). Returns the lanes written.
-    // The depth part of writeQuad.
+    // The depth part of writeQuad (below).
     auto writeDepth = [&](bool block, uint32_t mask, U4 keys, U4 stored, bool haveStored, int qx,
                           size_t row0, size_t row1) SGL_SIMD_INLINE_LAMBDA {
         if (!depthWrite) return;
@@ -325,6 +320,11 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
         for (int i = 0; i < 4; ++i)
             if (mask & (1u << i)) depthBuf[(i >> 1 ? row1 : row0) + size_t(qx + (i & 1))] = k[i];
     };
+    // Depth and colour writes of the lanes in `mask`. A quad inside `rect` (`block`: the tile
+    // this thread owns, within the framebuffer) is read, merged by lane and written back as two
+    // 8-byte rows without a branch per lane; lanes outside the mask keep their values, and
+    // pixels of the tile outside the scissor are written with what they hold. `stored` is the
+    // quad's depth when the depth test loaded it (`haveStored`). Returns the lanes written.
     auto writeQuad = [&](bool block, uint32_t mask, U4 keys, U4 stored, bool haveStored,
                          U4 packed, int qx, int qy, size_t row0, size_t row1, uint8_t* crow0,
                          uint8_t* crow1) SGL_SIMD_INLINE_LAMBDA {
