@@ -207,4 +207,10 @@ inline uint8_t floatToUnorm8(float c) {
     return uint8_t((c * 255.0f + 0x1p23f) - 0x1p23f);
 }
 
+/// floatToUnorm8 of each channel as one little-endian RGBA8 word (red in the low byte).
+inline uint32_t floatToRgba8(const vec4& c) {
+    return uint32_t(floatToUnorm8(c.x)) | uint32_t(floatToUnorm8(c.y)) << 8 |
+           uint32_t(floatToUnorm8(c.z)) << 16 | uint32_t(floatToUnorm8(c.w)) << 24;
+}
+
 }  // namespace sgl

@@ -21,8 +21,7 @@ FragmentContext FragmentContext::make(const PipelineState& s, const Program& p, 
     c.direct = p.directColor(c.directColor) && c.directColor.count >= 0 &&
                c.directColor.count <= 4 && c.directColor.first >= 0 &&
                c.directColor.first + c.directColor.count <= c.layout.count;
-    for (int k = 0; k < 4; ++k)
-        c.directPacked |= uint32_t(floatToUnorm8(c.directColor.constant[k])) << (8 * k);
+    c.directPacked = floatToRgba8(c.directColor.constant);
     c.allSmooth = true;
     for (int v = 0; v < c.layout.count && v < MaxVaryings; ++v) {
         c.smoothVaryings |= c.layout.interpolation[size_t(v)] == Interpolation::Smooth;

@@ -67,7 +67,7 @@ struct FragmentContext {
     /// gl_FragDepth): the rasterizer computes the colour itself and never calls fragment().
     bool directFast = false;
     DirectColor directColor;
-    uint32_t directPacked = 0;  ///< directColor.constant as RGBA8 bytes (floatToUnorm8)
+    uint32_t directPacked = 0;  ///< directColor.constant as RGBA8 bytes (floatToRgba8)
     /// Whether any varying of the layout is Smooth / NoPerspective (the interpolation weights
     /// a triangle needs, known before its vertices are read).
     bool smoothVaryings = false, linearVaryings = false;

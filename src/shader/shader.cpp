@@ -41,9 +41,7 @@ void Program::fragmentLanesRgba8(const FragmentLanes& lanes, uint32_t* rgba) con
             rgba[i] = bytes[i / 4][i % 4];
             continue;
         }
-        const vec4& c = quads[i / 4].gl_FragColor[i % 4];
-        rgba[i] = uint32_t(floatToUnorm8(c.x)) | uint32_t(floatToUnorm8(c.y)) << 8 |
-                  uint32_t(floatToUnorm8(c.z)) << 16 | uint32_t(floatToUnorm8(c.w)) << 24;
+        rgba[i] = floatToRgba8(quads[i / 4].gl_FragColor[i % 4]);
     }
 }
 
