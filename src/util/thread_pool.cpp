@@ -66,19 +66,27 @@ void ThreadPool::runJob(int self) {
 }
 
 void ThreadPool::workerLoop(int self) {
-    uint64_t seen = 0;
+    uint64_t seen = 0;  // the last generation this worker joined
+    const auto fresh = [&] {
+        const uint64_t s = state_.load(std::memory_order_acquire);
+        return (s & 1) != 0 && (s >> 1) != seen;
+    };
     for (;;) {
-        // The job's fields are read after taking m_, under which parallelFor wrote them.
-        spinFor(
-            [&] { return stop_.load() || generation_.load(std::memory_order_acquire) != seen; });
-        {
+        if (!spinFor([&] { return stop_.load(std::memory_order_relaxed) || fresh(); })) {
             std::unique_lock<std::mutex> lock(m_);
-            wake_.wait(lock, [&] { return stop_.load() || generation_.load() != seen; });
-            if (stop_.load()) return;
-            seen = generation_.load();
+            wake_.wait(lock, [&] { return stop_.load() || fresh(); });
         }
-        runJob(self);
-        if (running_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
+        if (stop_.load()) return;
+        // Join, then look again: the caller closes the job (a seq_cst store) before it reads
+        // inside_ (seq_cst), and this thread raises inside_ before it reads the state, so
+        // either the caller waits for this thread or this thread sees the job closed.
+        inside_.fetch_add(1, std::memory_order_seq_cst);
+        const uint64_t s = state_.load(std::memory_order_seq_cst);
+        if ((s & 1) != 0 && (s >> 1) != seen) {
+            seen = s >> 1;
+            runJob(self);
+        }
+        if (inside_.fetch_sub(1, std::memory_order_acq_rel) == 1) {
             std::lock_guard<std::mutex> lock(m_);
             done_.notify_one();
         }
@@ -92,19 +100,24 @@ void ThreadPool::parallelFor(uint32_t n, const std::function<void(uint32_t)>& fn
         for (uint32_t i = 0; i < n; ++i) fn(i);
         return;
     }
+    // The previous job is closed and no worker is inside it, so these writes race with no
+    // reader; the open state published below carries them to the workers that join.
+    job_ = &fn;
+    count_ = n;
+    for (int i = 0; i < threads(); ++i) cursors_[i].next.store(0, std::memory_order_relaxed);
+    const uint64_t g = ++generation_;
     {
         std::lock_guard<std::mutex> lock(m_);
-        job_ = &fn;
-        count_ = n;
-        for (int i = 0; i < threads(); ++i) cursors_[i].next.store(0, std::memory_order_relaxed);
-        running_.store(int(workers_.size()));
-        generation_.fetch_add(1, std::memory_order_release);
+        state_.store(g << 1 | 1, std::memory_order_seq_cst);
     }
     wake_.notify_all();
     runJob(0);
-    if (!spinFor([&] { return running_.load(std::memory_order_acquire) == 0; })) {
+    // Every index has been handed out: close the job, then wait for the workers inside it
+    // (those still running an index, or about to find none left).
+    state_.store(g << 1, std::memory_order_seq_cst);
+    if (!spinFor([&] { return inside_.load(std::memory_order_seq_cst) == 0; })) {
         std::unique_lock<std::mutex> lock(m_);
-        done_.wait(lock, [&] { return running_.load() == 0; });
+        done_.wait(lock, [&] { return inside_.load() == 0; });
     }
     job_ = nullptr;
 }

@@ -12,6 +12,12 @@
 // sleeping worker (a futex, then the scheduler: tens of microseconds on a VM) would cost more
 // than the parallel work gains on a small frame. Workers and the caller therefore spin for a
 // short while (SpinMicros) before they block.
+//
+// The caller never waits for a worker that has not started: on a shared machine a worker's
+// core can be away for milliseconds (another process, or the hypervisor running another
+// guest). The caller runs every index nobody has taken, then closes the job, and waits only
+// for the workers that joined it before it closed. A worker that arrives later finds the job
+// closed and touches none of its fields.
 #pragma once
 
 #include <atomic>
@@ -55,6 +61,7 @@ class ThreadPool {
     std::condition_variable wake_, done_;
     const std::function<void(uint32_t)>* job_ = nullptr;
     uint32_t count_ = 0;
+    uint64_t generation_ = 0;  ///< jobs published so far (written by the caller under busy_)
     /// Per thread (the caller is 0): how many of its own indices (self, self + threads, ...)
     /// have been handed out. One cache line each, so handing out does not move a line that
     /// another thread is using.
@@ -62,8 +69,10 @@ class ThreadPool {
         std::atomic<uint32_t> next{0};
     };
     std::unique_ptr<Cursor[]> cursors_;
-    std::atomic<int> running_{0};          ///< workers still inside the current job
-    std::atomic<uint64_t> generation_{0};  ///< bumped per job so each worker joins each job once
+    /// (generation << 1) | open. A worker joins generation g once, and only while it is open;
+    /// job_, count_ and the cursors are written while the job is closed and no worker is inside.
+    std::atomic<uint64_t> state_{0};
+    std::atomic<int> inside_{0};  ///< workers that have joined the current job and not left it
     std::atomic<bool> stop_{false};
 };
 

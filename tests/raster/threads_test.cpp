@@ -6,7 +6,12 @@
 // borders, and primitives larger than many tiles.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
+#include <memory>
 #include <random>
+#include <thread>
+#include <vector>
 
 #include "raster/pipeline.h"
 #include "reference_raster.h"
@@ -113,6 +118,26 @@ TEST(Threads, ParallelForRunsEachIndexOnce) {
             for (const auto& h : hits) EXPECT_EQ(h.load(), 20) << threads << " threads, n " << n;
         }
         pool.parallelFor(0, [&](uint32_t) { ADD_FAILURE() << "no index in an empty range"; });
+    }
+}
+
+// Many short jobs, each ending before a worker that slept through it wakes: the caller runs
+// every index nobody has taken and returns without that worker, which must then find the job
+// closed and touch nothing of it. Each job's state lives on the heap and dies when
+// parallelFor returns, so a late worker running it shows up under ASan, and as a count.
+TEST(Threads, LateWorkersNeverRunAFinishedJob) {
+    for (int threads : {2, 3}) {
+        ThreadPool pool(threads);
+        for (int job = 0; job < 4000; ++job) {
+            const uint32_t n = 2 + uint32_t(job % 3);
+            auto hits = std::make_unique<std::vector<std::atomic<int>>>(n);
+            pool.parallelFor(n, [&, h = hits.get()](uint32_t i) { (*h)[i].fetch_add(1); });
+            for (uint32_t i = 0; i < n; ++i)
+                ASSERT_EQ((*hits)[i].load(), 1) << threads << " threads, job " << job;
+            hits.reset();
+            // A gap longer than the workers' spin now and then, so they block and come late.
+            if (job % 500 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
     }
 }
 
