@@ -709,12 +709,22 @@ void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool read
                     for (const float* v : t2.vertex)
                         __builtin_prefetch(v + ShadedVertices::VaryingOffset);
                 }
-                // The setup record of the one after that (152 bytes).
-                if (ic + 3 < cmds.size() && commandKind(cmds[ic + 3]) == CommandKind::Triangle) {
-                    const char* t3 =
-                        reinterpret_cast<const char*>(&k.triangles[commandIndex(cmds[ic + 3])]);
-                    for (size_t o = 0; o < sizeof(TriangleSetup); o += 64)
-                        __builtin_prefetch(t3 + o);
+                // The setup record of the one after that (a triangle's 152 bytes, a line's
+                // 112: a wireframe's line records missed the cache at their first read, 9% of
+                // rasterizeLine's samples).
+                if (ic + 3 < cmds.size()) {
+                    const uint32_t c3 = cmds[ic + 3];
+                    if (commandKind(c3) == CommandKind::Triangle) {
+                        const char* t3 =
+                            reinterpret_cast<const char*>(&k.triangles[commandIndex(c3)]);
+                        for (size_t o = 0; o < sizeof(TriangleSetup); o += 64)
+                            __builtin_prefetch(t3 + o);
+                    } else if (commandKind(c3) == CommandKind::Line) {
+                        const char* l3 = reinterpret_cast<const char*>(&k.lines[commandIndex(c3)]);
+                        for (size_t o = 0; o < sizeof(LineSetup); o += 64)
+                            __builtin_prefetch(l3 + o);
+                        __builtin_prefetch(l3 + sizeof(LineSetup) - 1);
+                    }
                 }
                 switch (commandKind(c)) {
                     case CommandKind::Triangle:
