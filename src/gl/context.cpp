@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <iterator>
+#include <type_traits>
 
 #include "gl/attrib_stack.h"
 #include "gl/enums.h"
@@ -28,6 +29,9 @@ bool MatrixStack::pop() {
 }
 
 namespace {
+
+/// What a CompactVertex gives a draw; the colour and texture coordinates are current values.
+constexpr RecordedArrays CompactAttribs{false, true, false, true};
 
 std::optional<CompareFunc> toCompareFunc(GLenum f) {
     switch (f) {
@@ -553,12 +557,32 @@ void Context::begin(GLenum mode) {
     if (!isPrimitiveMode(mode)) return setError(GL_INVALID_ENUM);
     primitive_ = mode;
     vertices_.clear();
+    compactVertices_.clear();
+    compact_ = true;
 }
 
 void Context::vertexAndDrawPart(float x, float y, float z, float w) {
+    if (compact_) {
+        appendCompact(x, y, z, w);
+        if (compactVertices_.size() >= immediatePartVertices_) drawImmediatePart();
+        return;
+    }
     ImmediateVertex& v = vertices_.emplace_back(current_);
     v.position = {x, y, z, w};
     if (vertices_.size() >= immediatePartVertices_) drawImmediatePart();
+}
+
+void Context::expandCompact() {
+    compact_ = false;
+    if (!primitive_) return;
+    vertices_.reserve(std::max(vertices_.capacity(), compactVertices_.size()));
+    for (const CompactVertex& c : compactVertices_) {
+        ImmediateVertex& v = vertices_.emplace_back(current_);
+        v.position = c.position;
+        v.normal = c.normal;
+        v.edgeFlag = c.edgeFlag;
+    }
+    compactVertices_.clear();
 }
 
 void Context::drawImmediatePart() {
@@ -569,7 +593,7 @@ void Context::drawImmediatePart() {
     // first vertex to the end and are drawn whole at glEnd.
     const GLenum mode = *primitive_;
     size_t draw = 0, keep = 0;
-    const size_t n = vertices_.size();
+    const size_t n = compact_ ? compactVertices_.size() : vertices_.size();
     switch (mode) {
         case GL_POINTS:
             draw = n;
@@ -594,11 +618,19 @@ void Context::drawImmediatePart() {
         default:
             return;
     }
+    if (compact_) {
+        drawVertices(mode, compactVertices_, draw, CompactAttribs);
+        compactVertices_.erase(compactVertices_.begin(),
+                               compactVertices_.begin() + long(draw - keep));
+        return;
+    }
     drawVertices(mode, vertices_, draw, {true, true, true, true});
     vertices_.erase(vertices_.begin(), vertices_.begin() + long(draw - keep));
 }
 
 void Context::color(float r, float g, float b, float a) {
+    if (compact_) [[unlikely]]
+        expandCompact();
     setCurrentPiece(offsetof(ImmediateVertex, color), r, g, b, a);
     trackColorMaterial();
 }
@@ -657,13 +689,13 @@ std::optional<Topology> toTopology(GLenum mode) {
     }
 }
 
-/// Points `a` at member `offset` of an array of ImmediateVertex.
-void immediateAttrib(AttribArray& a, const std::vector<ImmediateVertex>& v, size_t offset,
-                     int size) {
+/// Points `a` at member `offset` of an array of records (ImmediateVertex or CompactVertex).
+template <typename Record>
+void immediateAttrib(AttribArray& a, const std::vector<Record>& v, size_t offset, int size) {
     a.data = reinterpret_cast<const unsigned char*>(v.data()) + offset;
     a.type = AttribType::Float;
     a.size = size;
-    a.stride = int(sizeof(ImmediateVertex));
+    a.stride = int(sizeof(Record));
 }
 
 }  // namespace
@@ -711,19 +743,24 @@ namespace {
 
 // Records are compared and hashed as bytes: there must be no padding in them.
 static_assert(sizeof(ImmediateVertex) == 16 * sizeof(float));
+static_assert(sizeof(CompactVertex) == 8 * sizeof(float));
 
-uint64_t hashRecord(const ImmediateVertex& v) {
+/// The byte offset in a record of its normal (with the edge flag after it).
+template <typename Record>
+constexpr size_t NormalPiece = offsetof(Record, normal);
+
+template <typename Record>
+uint64_t hashRecord(const Record& v) {
     // The position and the normal (with the edge flag): the words that tell a mesh's vertices
     // apart. Records equal in them but not in colour or texture coordinates (a texture seam)
     // share a hash and only cost a comparison more: equal records are found by sameRecord, so
     // the numbering does not depend on the hash. Two independent chains, so the multiplies
     // overlap (all eight words cost 40 instructions a record, these four about half).
-    static_assert(offsetof(ImmediateVertex, position) == 0 &&
-                  offsetof(ImmediateVertex, normal) == 32 &&
-                  offsetof(ImmediateVertex, edgeFlag) == 44);
+    static_assert(offsetof(Record, position) == 0 &&
+                  offsetof(Record, edgeFlag) == NormalPiece<Record> + 12);
     uint64_t w[4];
     std::memcpy(w, reinterpret_cast<const char*>(&v), 16);
-    std::memcpy(w + 2, reinterpret_cast<const char*>(&v) + 32, 16);
+    std::memcpy(w + 2, reinterpret_cast<const char*>(&v) + NormalPiece<Record>, 16);
     const uint64_t h0 =
         ((0x9e3779b97f4a7c15ull ^ w[0]) * 0xff51afd7ed558ccdull ^ w[2]) * 0xc4ceb9fe1a85ec53ull;
     const uint64_t h1 =
@@ -732,22 +769,28 @@ uint64_t hashRecord(const ImmediateVertex& v) {
     return h ^ (h >> 29);
 }
 
-// memcmp(&a, &b, sizeof a) == 0, inline: the records' four 16-byte pieces XORed and ORed into
-// one, which is zero exactly when every byte matches (~13 instructions, where the library
-// call cost more than the rest of a probe and a loop over words was not vectorised well).
-bool sameRecord(const ImmediateVertex& a, const ImmediateVertex& b) {
+// memcmp(&a, &b, sizeof a) == 0, inline: the records' 16-byte pieces XORed and ORed into
+// one, which is zero exactly when every byte matches (~13 instructions for an ImmediateVertex,
+// where the library call cost more than the rest of a probe and a loop over words was not
+// vectorised well).
+template <typename Record>
+bool sameRecord(const Record& a, const Record& b) {
     using V = uint64_t __attribute__((vector_size(16)));
-    V x[4], y[4];
+    constexpr size_t Pieces = sizeof(Record) / 16;
+    static_assert(Pieces == 2 || Pieces == 4);
+    V x[Pieces], y[Pieces];
     std::memcpy(x, &a, sizeof x);
     std::memcpy(y, &b, sizeof y);
-    const V d = ((x[0] ^ y[0]) | (x[1] ^ y[1])) | ((x[2] ^ y[2]) | (x[3] ^ y[3]));
+    V d = (x[0] ^ y[0]) | (x[1] ^ y[1]);
+    if constexpr (Pieces == 4) d = d | ((x[2] ^ y[2]) | (x[3] ^ y[3]));
     return (d[0] | d[1]) == 0;
 }
-static_assert(sizeof(ImmediateVertex) == 4 * 16);
 
 }  // namespace
 
-bool Context::dedupeVertices(const std::vector<ImmediateVertex>& v, size_t count) {
+template <typename Record>
+bool Context::dedupeVertices(const std::vector<Record>& v, size_t count,
+                             std::vector<Record>& uniqueRecords) {
     // A mesh sent vertex by vertex repeats each vertex about six times (once per triangle
     // using it); drawn indexed over its distinct records, each is shaded once. Records are
     // compared byte for byte, so merged vertices have identical inputs and, the vertex stage
@@ -760,15 +803,15 @@ bool Context::dedupeVertices(const std::vector<ImmediateVertex>& v, size_t count
     size_t cap = 256;
     while (cap < 2 * count) cap *= 2;
     dedupeTable_.assign(cap, UINT32_MAX);
-    uniqueVertices_.clear();
-    uniqueVertices_.reserve(limit + 1);
+    uniqueRecords.clear();
+    uniqueRecords.reserve(limit + 1);
     dedupeIndices_.resize(count);
     // The hashes first (independent, so they overlap), then the probes. Each vertex's slot
     // is requested Ahead vertices early, and the record it holds half that early (at 16 the
     // load of that slot still waited on memory: 64 is ~3% faster on a 262,140-vertex part).
     // Arrays in locals: the stores below would otherwise make every member be read again.
     dedupeHashes_.resize(count);
-    const ImmediateVertex* const in = v.data();
+    const Record* const in = v.data();
     uint32_t* const hashes = dedupeHashes_.data();
     uint32_t* const table = dedupeTable_.data();
     uint32_t* const indices = dedupeIndices_.data();
@@ -784,17 +827,17 @@ bool Context::dedupeVertices(const std::vector<ImmediateVertex>& v, size_t count
         });
     constexpr size_t Ahead = 64;
     // Never reallocated (reserved above), so read through a local pointer.
-    const ImmediateVertex* const unique = uniqueVertices_.data();
+    const Record* const unique = uniqueRecords.data();
     uint32_t distinct = 0;  // uniqueVertices_.size()
     // Returns false when the records are too few repeats to be worth it.
     auto probe = [&](size_t i) __attribute__((always_inline)) {
-        const ImmediateVertex& r = in[i];
+        const Record& r = in[i];
         uint32_t at = hashes[i], u;
         while ((u = table[at]) != UINT32_MAX && !sameRecord(unique[u], r)) at = (at + 1) & mask;
         if (u == UINT32_MAX) {  // a new record
             if (distinct == limit) return false;
             table[at] = u = distinct++;
-            uniqueVertices_.push_back(r);
+            uniqueRecords.push_back(r);
         }
         indices[i] = u;
         return true;
@@ -811,22 +854,30 @@ bool Context::dedupeVertices(const std::vector<ImmediateVertex>& v, size_t count
     return true;
 }
 
-void Context::drawVertices(GLenum mode, const std::vector<ImmediateVertex>& vIn, size_t count,
+template <typename Record>
+void Context::drawVertices(GLenum mode, const std::vector<Record>& vIn, size_t count,
                            RecordedArrays has) {
     if (count == 0) return;
-    const bool indexed = dedupeVertices(vIn, count);
-    const std::vector<ImmediateVertex>& v = indexed ? uniqueVertices_ : vIn;
+    constexpr bool full = std::is_same_v<Record, ImmediateVertex>;
+    std::vector<Record>& unique = [&]() -> std::vector<Record>& {
+        if constexpr (full)
+            return uniqueVertices_;
+        else
+            return uniqueCompact_;
+    }();
+    const bool indexed = dedupeVertices(vIn, count, unique);
+    const std::vector<Record>& v = indexed ? unique : vIn;
     VertexAttribs attribs;
     attribs.vertexCount = uint32_t(indexed ? v.size() : count);
-    immediateAttrib(attribs.attrib[attrib::Position], v, offsetof(ImmediateVertex, position), 4);
-    if (has.color)
-        immediateAttrib(attribs.attrib[attrib::Color], v, offsetof(ImmediateVertex, color), 4);
-    if (has.normal)
-        immediateAttrib(attribs.attrib[attrib::Normal], v, offsetof(ImmediateVertex, normal), 3);
-    if (has.texCoord)
-        immediateAttrib(attribs.attrib[attrib::TexCoord], v, offsetof(ImmediateVertex, texCoord),
-                        4);
-    if (has.edgeFlag) immediateAttrib(attribs.edgeFlag, v, offsetof(ImmediateVertex, edgeFlag), 1);
+    immediateAttrib(attribs.attrib[attrib::Position], v, offsetof(Record, position), 4);
+    if constexpr (full) {
+        if (has.color)
+            immediateAttrib(attribs.attrib[attrib::Color], v, offsetof(Record, color), 4);
+        if (has.texCoord)
+            immediateAttrib(attribs.attrib[attrib::TexCoord], v, offsetof(Record, texCoord), 4);
+    }
+    if (has.normal) immediateAttrib(attribs.attrib[attrib::Normal], v, offsetof(Record, normal), 3);
+    if (has.edgeFlag) immediateAttrib(attribs.edgeFlag, v, offsetof(Record, edgeFlag), 1);
     DrawCall call;
     call.count = uint32_t(count);
     if (indexed) {
@@ -840,9 +891,15 @@ void Context::end() {
     if (!primitive_) return setError(GL_INVALID_OPERATION);
     const GLenum mode = *primitive_;
     primitive_.reset();
-    // Every vertex carries all current attributes, so all come from the vertex array.
-    drawVertices(mode, vertices_, vertices_.size(), {true, true, true, true});
+    // Every vertex carries all current attributes, so all come from the vertex array; a
+    // compact record all but the colour and texture coordinates, which are current.
+    if (compact_)
+        drawVertices(mode, compactVertices_, compactVertices_.size(), CompactAttribs);
+    else
+        drawVertices(mode, vertices_, vertices_.size(), {true, true, true, true});
     vertices_.clear();
+    compactVertices_.clear();
+    compact_ = false;
 }
 
 }  // namespace sgl::gl

@@ -56,10 +56,10 @@ constexpr int MaxModelviewStackDepth = 32;
 constexpr int MaxProjectionStackDepth = 4;
 constexpr int MaxTextureStackDepth = 4;
 /// Vertices after which a glBegin/glEnd of independent primitives or strips is drawn in
-/// part (a multiple of 2, 3 and 4; 16 MiB of records). Each part is deduplicated on its own,
-/// so a larger part finds more of a mesh's repeats: the 75K-triangle bunny sent corner by
-/// corner shades 143K vertices a frame in parts of 12,288 and its 37.7K distinct ones in one
-/// part of this size (1080p: 42 -> 33 ms a frame on one thread).
+/// part (a multiple of 2, 3 and 4; 16 MiB of full records, 8 of compact ones). Each part is
+/// deduplicated on its own, so a larger part finds more of a mesh's repeats: the 75K-triangle bunny
+/// sent corner by corner shades 143K vertices a frame in parts of 12,288 and its 37.7K distinct
+/// ones in one part of this size (1080p: 42 -> 33 ms a frame on one thread).
 constexpr size_t ImmediateBatchVertices = 262140;
 /// GL_MAX_LIST_NESTING (GL 1.5 minimum 64).
 constexpr int MaxListNesting = 64;
@@ -74,6 +74,16 @@ struct ImmediateVertex {
     vec3 normal;
     float edgeFlag = 1.0f;
     vec4 texCoord;
+};
+
+/// A vertex of a glBegin/glEnd that has set no colour or texture coordinates since glBegin:
+/// the parts of ImmediateVertex that can differ between its vertices (the rest is the current
+/// colour and texture coordinates, the same for all). Half the bytes to write, hash, compare
+/// and keep as a distinct vertex: a mesh sent with glNormal/glVertex is memory-bound there.
+struct CompactVertex {
+    vec4 position;
+    vec3 normal;
+    float edgeFlag = 1.0f;
 };
 
 class Context;
@@ -163,6 +173,13 @@ class Context {
     /// millions of these calls a frame.
     void vertex(float x, float y, float z, float w) {
         if (!primitive_) return;
+        if (compact_) {
+            if (compactVertices_.size() + 1 >= immediatePartVertices_ ||
+                compactVertices_.size() == compactVertices_.capacity()) [[unlikely]]
+                return vertexAndDrawPart(x, y, z, w);
+            appendCompact(x, y, z, w);
+            return;
+        }
         if (vertices_.size() + 1 >= immediatePartVertices_ ||
             vertices_.size() == vertices_.capacity()) [[unlikely]]
             return vertexAndDrawPart(x, y, z, w);
@@ -178,6 +195,8 @@ class Context {
         setCurrentPiece(offsetof(ImmediateVertex, normal), x, y, z, current_.edgeFlag);
     }
     void texCoord(float s, float t, float r, float q) {
+        if (compact_) [[unlikely]]
+            expandCompact();
         setCurrentPiece(offsetof(ImmediateVertex, texCoord), s, t, r, q);
     }
     void edgeFlag(bool flag);
@@ -197,6 +216,8 @@ class Context {
     /// default; a multiple of 12 of at least 12). For tests, which need several parts of a
     /// primitive without sending millions of vertices.
     void setImmediatePartVertices(size_t n) { immediatePartVertices_ = n; }
+    /// Whether the open glBegin/glEnd keeps compact records (CompactVertex), for tests.
+    bool compactImmediate() const { return compact_; }
 
     // Display lists (display_list.cpp). @see GL 1.5 §5.4
     bool compilingList() const { return compiling_ != 0; }
@@ -292,16 +313,19 @@ class Context {
     /// Draws `call` over `attribs` (attributes at the builtin locations) with the
     /// fixed-function program of the current state.
     void draw(GLenum mode, VertexAttribs& attribs, const DrawCall& call);
-    /// Draws the first `count` ImmediateVertex records of `v` (drawRecorded without the
-    /// glBegin/glEnd check).
-    void drawVertices(GLenum mode, const std::vector<ImmediateVertex>& v, size_t count,
-                      RecordedArrays has);
+    /// Draws the first `count` records of `v`, ImmediateVertex or CompactVertex (drawRecorded
+    /// without the glBegin/glEnd check); `has`: the attributes the records give, the others
+    /// are current values (a CompactVertex gives normals and edge flags).
+    template <typename Record>
+    void drawVertices(GLenum mode, const std::vector<Record>& v, size_t count, RecordedArrays has);
     /// Draws the complete primitives of a long glBegin/glEnd so far (context.cpp).
     void drawImmediatePart();
-    /// Finds the distinct records among v[0, count) (uniqueVertices_, with dedupeIndices_
-    /// naming each vertex's record); true when an indexed draw over them is worth it.
-    bool dedupeVertices(const std::vector<ImmediateVertex>& v, size_t count);
+    /// Finds the distinct records among v[0, count) (`unique`, with dedupeIndices_ naming
+    /// each vertex's record); true when an indexed draw over them is worth it.
+    template <typename Record>
+    bool dedupeVertices(const std::vector<Record>& v, size_t count, std::vector<Record>& unique);
     std::vector<ImmediateVertex> uniqueVertices_;
+    std::vector<CompactVertex> uniqueCompact_;
     std::vector<uint32_t> dedupeIndices_, dedupeTable_;
     std::vector<uint32_t> dedupeHashes_;  ///< per record, its first slot in dedupeTable_
     /// Fills `attribs` from the enabled client arrays; false when nothing can be drawn (no
@@ -393,7 +417,25 @@ class Context {
     }
     /// vertex() when the vertices need more room or make a part to draw.
     void vertexAndDrawPart(float x, float y, float z, float w);
+    /// A CompactVertex of this position and the current normal and edge flag (one 16-byte
+    /// copy: the piece setCurrentPiece wrote).
+    void appendCompact(float x, float y, float z, float w) {
+        static_assert(sizeof(CompactVertex) == 32 && offsetof(CompactVertex, normal) == 16 &&
+                      offsetof(ImmediateVertex, normal) == 32);
+        CompactVertex& v = compactVertices_.emplace_back();
+        v.position = {x, y, z, w};
+        std::memcpy(reinterpret_cast<char*>(&v) + 16, reinterpret_cast<const char*>(&current_) + 32,
+                    16);
+    }
+    /// Ends the open primitive's compact records (a colour or texture coordinates are about
+    /// to change): each becomes an ImmediateVertex with the current colour and texture
+    /// coordinates, which held for all of them, and the primitive goes on in full records.
+    void expandCompact();
     std::vector<ImmediateVertex> vertices_;
+    /// The open primitive's vertices while compact_ (from glBegin until a glColor or
+    /// glTexCoord inside it): then vertices_ is empty.
+    std::vector<CompactVertex> compactVertices_;
+    bool compact_ = false;
     size_t immediatePartVertices_ = ImmediateBatchVertices;
 };
 

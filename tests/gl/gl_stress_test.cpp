@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <limits>
+#include <map>
 #include <random>
 #include <vector>
 
@@ -186,6 +187,109 @@ TEST_F(GlStress, LongImmediatePrimitivesMatchOneArrayDraw) {
         EXPECT_GT(lit, 500);
         EXPECT_TRUE(immediate == ctx().pixels()) << "immediate mode in parts differs";
     }
+}
+
+// A glBegin/glEnd keeps its vertices as compact records (position, normal, edge flag) until a
+// glColor or glTexCoord inside it; then the records so far take the colour and texture
+// coordinates current until that call, and the rest are full records. Each case, over several
+// parts (strips carry compact records over), must give the pixels of glDrawArrays with the
+// same per-vertex values: lit with normals only (compact throughout), a colour change at
+// vertex Switch (after two parts; lit, with colour material), and a texture coordinate change
+// there.
+TEST_F(GlStress, CompactImmediateRecordsMatchArrayDraws) {
+    sgl::gl::currentContext()->setImmediatePartVertices(12288);
+    constexpr int N = 40001, Switch = 30001;
+    std::vector<GLfloat> xy, normals, rgb, st;
+    for (int i = 0; i < N; ++i) {
+        const double t = double(i) / N;
+        xy.push_back(GLfloat(4 + (Size - 8) * (0.5 + 0.45 * std::sin(37.0 * t))));
+        xy.push_back(GLfloat(4 + (Size - 8) * (0.5 + 0.45 * std::cos(23.0 * t)) + (i % 2) * 2.5));
+        normals.push_back(GLfloat(std::sin(0.01 * i)));
+        normals.push_back(GLfloat(std::cos(0.013 * i)));
+        normals.push_back(1.0f);
+        const bool after = i >= Switch;
+        for (GLfloat c : {after ? 0.1f : 0.05f, after ? 0.02f : 0.08f, 0.03f}) rgb.push_back(c);
+        for (GLfloat c : {after ? 0.75f : 0.25f, 0.5f}) st.push_back(c);
+    }
+    const GLubyte texels[] = {40, 0, 0, 255, 0, 30, 0, 255};  // 2 x 1: left red, right green
+    GLuint tex = 0;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 2, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    // Dim light, so that additive blending of overlaps seldom saturates.
+    const GLfloat light[] = {0.3f, 0.5f, 1.0f, 0.0f}, diffuse[] = {0.1f, 0.1f, 0.1f, 1.0f},
+                  none[] = {0.0f, 0.0f, 0.0f, 1.0f};
+    glLightfv(GL_LIGHT0, GL_POSITION, light);
+    glLightModelfv(GL_LIGHT_MODEL_AMBIENT, none);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, none);
+    glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, diffuse);
+    glEnable(GL_LIGHT0);
+    enum Case { Lit, ColourSwitch, TexCoordSwitch };
+    for (Case c : {Lit, ColourSwitch, TexCoordSwitch}) {
+        // The colour switch lit too, with the colour as material: the expanded records must
+        // keep their normals.
+        if (c != TexCoordSwitch) glEnable(GL_LIGHTING);
+        if (c == ColourSwitch) glEnable(GL_COLOR_MATERIAL);
+        if (c == TexCoordSwitch) glEnable(GL_TEXTURE_2D);
+        for (GLenum mode : {GLenum(GL_TRIANGLE_STRIP), GLenum(GL_TRIANGLES), GLenum(GL_LINE_STRIP),
+                            GLenum(GL_QUADS), GLenum(GL_TRIANGLE_FAN)}) {
+            SCOPED_TRACE(::testing::Message() << "case " << int(c) << ", mode " << mode);
+            glClear(GL_COLOR_BUFFER_BIT);
+            glColor3fv(&rgb[0]);
+            glTexCoord2fv(&st[0]);
+            glBegin(mode);
+            for (int i = 0; i < N; ++i) {
+                if (i == Switch && c == ColourSwitch) glColor3fv(&rgb[size_t(i) * 3]);
+                if (i == Switch && c == TexCoordSwitch) glTexCoord2fv(&st[size_t(i) * 2]);
+                glNormal3fv(&normals[size_t(i) * 3]);
+                glVertex2fv(&xy[size_t(i) * 2]);
+                if (i == 0 || i == Switch) {
+                    EXPECT_EQ(sgl::gl::currentContext()->compactImmediate(), i == 0 || c == Lit)
+                        << "vertex " << i;
+                }
+            }
+            glEnd();
+            const std::vector<unsigned char> immediate = ctx().pixels();
+            glClear(GL_COLOR_BUFFER_BIT);
+            glColor3fv(&rgb[0]);
+            glTexCoord2fv(&st[0]);
+            glEnableClientState(GL_VERTEX_ARRAY);
+            glEnableClientState(GL_NORMAL_ARRAY);
+            glVertexPointer(2, GL_FLOAT, 0, xy.data());
+            glNormalPointer(GL_FLOAT, 0, normals.data());
+            if (c == ColourSwitch) {
+                glEnableClientState(GL_COLOR_ARRAY);
+                glColorPointer(3, GL_FLOAT, 0, rgb.data());
+            }
+            if (c == TexCoordSwitch) {
+                glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+                glTexCoordPointer(2, GL_FLOAT, 0, st.data());
+            }
+            glDrawArrays(mode, 0, N);
+            glDisableClientState(GL_VERTEX_ARRAY);
+            glDisableClientState(GL_NORMAL_ARRAY);
+            glDisableClientState(GL_COLOR_ARRAY);
+            glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+            EXPECT_EQ(errorName(glGetError()), errorName(GL_NO_ERROR));
+            // Both values of the switched attribute show (and many lit shades), so a change
+            // applied to the wrong vertices, or lost normals, would.
+            std::map<uint32_t, long> colours;
+            for (size_t k = 0; k < immediate.size(); k += 4)
+                ++colours[uint32_t(immediate[k]) | uint32_t(immediate[k + 1]) << 8 |
+                          uint32_t(immediate[k + 2]) << 16];
+            long kinds = 0;
+            for (const auto& [rgbKey, pixels] : colours) kinds += rgbKey != 0 && pixels > 100;
+            EXPECT_GE(kinds, c == Lit ? 10 : 2);
+            EXPECT_TRUE(immediate == ctx().pixels()) << "immediate mode differs from the arrays";
+        }
+        glDisable(GL_LIGHTING);
+        glDisable(GL_COLOR_MATERIAL);
+        glDisable(GL_TEXTURE_2D);
+    }
+    glDeleteTextures(1, &tex);
 }
 
 TEST_F(GlStress, ListsNested64DeepAndSelfRecursion) {
