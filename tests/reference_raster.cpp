@@ -349,6 +349,16 @@ void readPixels(const Framebuffer& fb, std::vector<uint8_t>& color, std::vector<
         }
 }
 
+Rendered drawAndRead(Renderer& r, Framebuffer& fb, const PipelineState& st, const Program& program,
+                     const VertexAttribs& attribs, const DrawCall& dc) {
+    Rendered out;
+    const Result<DrawStats> s = r.draw(fb, st, program, attribs, dc);
+    out.ok = s.ok();
+    if (s.ok()) out.fragments = s->fragments;
+    readPixels(fb, out.color, out.depth);
+    return out;
+}
+
 int countRed(const Framebuffer& fb, uint8_t r) {
     int n = 0;
     for (int y = 0; y < fb.height(); ++y)

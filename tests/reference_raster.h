@@ -199,4 +199,16 @@ int countRed(const Framebuffer& fb, uint8_t r);
 /// the bottom, to `color` and `depth`: what tests compare between two renderings.
 void readPixels(const Framebuffer& fb, std::vector<uint8_t>& color, std::vector<uint32_t>& depth);
 
+/// A draw as the tests that compare two renderings see it.
+struct Rendered {
+    bool ok = false;  ///< the draw succeeded
+    uint64_t fragments = 0;
+    std::vector<uint8_t> color;  ///< readPixels of the framebuffer after the draw
+    std::vector<uint32_t> depth;
+};
+
+/// Runs r.draw, then reads the framebuffer back.
+Rendered drawAndRead(Renderer& r, Framebuffer& fb, const PipelineState& st, const Program& program,
+                     const VertexAttribs& attribs, const DrawCall& dc);
+
 }  // namespace sgl::harness

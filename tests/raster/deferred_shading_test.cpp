@@ -78,11 +78,7 @@ struct Scene {
     bool curve = false;  ///< CurveProgram instead of Blinn-Phong
 };
 
-struct Rendered {
-    std::vector<uint8_t> color;
-    std::vector<uint32_t> depth;
-    uint64_t fragments = 0;
-};
+using harness::Rendered;
 
 Rendered render(const Scene& sc, const Program& program, int threads) {
     constexpr int W = 203, H = 141;  // odd: quads straddle the right and top edges
@@ -146,11 +142,8 @@ Rendered render(const Scene& sc, const Program& program, int threads) {
     attribs.attrib[attrib::Normal] = {&nrm[0].x, AttribType::Float, 4};
     DrawCall dc;
     dc.count = uint32_t(pos.size());
-    const Result<DrawStats> s = r.draw(fb, st, program, attribs, dc);
-    EXPECT_TRUE(s.ok());
-    Rendered out;
-    if (s.ok()) out.fragments = s->fragments;
-    harness::readPixels(fb, out.color, out.depth);
+    Rendered out = harness::drawAndRead(r, fb, st, program, attribs, dc);
+    EXPECT_TRUE(out.ok);
     return out;
 }
 

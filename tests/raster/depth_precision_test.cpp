@@ -40,9 +40,11 @@ TEST(Rounding, KeysAndUnorm8AreNearbyint) {
     for (int k = 0; k < 255; ++k) {
         const float tie = (float(k) + 0.5f) / 255.0f;
         for (float c :
-             {tie, std::nextafter(tie, 0.0f), std::nextafter(tie, 1.0f), float(k) / 255.0f})
-            if (c > 0.0f && c < 1.0f)
+             {tie, std::nextafter(tie, 0.0f), std::nextafter(tie, 1.0f), float(k) / 255.0f}) {
+            if (c > 0.0f && c < 1.0f) {
                 ASSERT_EQ(floatToUnorm8(c), uint8_t(std::nearbyint(c * 255.0f))) << c;
+            }
+        }
     }
     for (uint32_t bits = 0x3b000000u; bits < 0x3f800000u; bits += 97) {  // ~2^-9 .. 1
         const float c = std::bit_cast<float>(bits);

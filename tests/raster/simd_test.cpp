@@ -66,11 +66,7 @@ struct Scene {
     Interpolation interpolation = Interpolation::Smooth;
 };
 
-struct Rendered {
-    std::vector<uint8_t> color;
-    std::vector<uint32_t> depth;
-    uint64_t fragments = 0;
-};
+using harness::Rendered;
 
 Rendered render(const Scene& sc) {
     constexpr int W = 203, H = 141;  // odd: quads straddle the right and top edges
@@ -152,11 +148,8 @@ Rendered render(const Scene& sc) {
                                            : prog;
     VertexAttribs attribs = harness::makeAttribs(pos, &col);
     attribs.attrib[attrib::Color] = attribs.attrib[1];  // VertexColorProgram's colours
-    const Result<DrawStats> s = r.draw(fb, st, used, attribs, dc);
-    EXPECT_TRUE(s.ok());
-    Rendered out;
-    if (s.ok()) out.fragments = s->fragments;
-    harness::readPixels(fb, out.color, out.depth);
+    Rendered out = harness::drawAndRead(r, fb, st, used, attribs, dc);
+    EXPECT_TRUE(out.ok);
     return out;
 }
 
