@@ -573,9 +573,9 @@ void Context::vertexAndDrawPart(float x, float y, float z, float w) {
 }
 
 void Context::expandCompact() {
+    // compact_ is set only between glBegin and glEnd, where vertices_ is empty.
     compact_ = false;
-    if (!primitive_) return;
-    vertices_.reserve(std::max(vertices_.capacity(), compactVertices_.size()));
+    vertices_.reserve(compactVertices_.size());
     for (const CompactVertex& c : compactVertices_) {
         ImmediateVertex& v = vertices_.emplace_back(current_);
         v.position = c.position;

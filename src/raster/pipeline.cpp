@@ -714,17 +714,10 @@ void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool read
                 // rasterizeLine's samples).
                 if (ic + 3 < cmds.size()) {
                     const uint32_t c3 = cmds[ic + 3];
-                    if (commandKind(c3) == CommandKind::Triangle) {
-                        const char* t3 =
-                            reinterpret_cast<const char*>(&k.triangles[commandIndex(c3)]);
-                        for (size_t o = 0; o < sizeof(TriangleSetup); o += 64)
-                            __builtin_prefetch(t3 + o);
-                    } else if (commandKind(c3) == CommandKind::Line) {
-                        const char* l3 = reinterpret_cast<const char*>(&k.lines[commandIndex(c3)]);
-                        for (size_t o = 0; o < sizeof(LineSetup); o += 64)
-                            __builtin_prefetch(l3 + o);
-                        __builtin_prefetch(l3 + sizeof(LineSetup) - 1);
-                    }
+                    if (commandKind(c3) == CommandKind::Triangle)
+                        prefetchObject(&k.triangles[commandIndex(c3)]);
+                    else if (commandKind(c3) == CommandKind::Line)
+                        prefetchObject(&k.lines[commandIndex(c3)]);
                 }
                 switch (commandKind(c)) {
                     case CommandKind::Triangle:

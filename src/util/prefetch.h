@@ -29,4 +29,14 @@ inline void prefetchForWrite(const void* p, size_t bytes) {
     prefetchForWrite(reinterpret_cast<const void*>(reinterpret_cast<uintptr_t>(p) + bytes));
 }
 
+/// Requests for reading every cache line that *p occupies (a record need not start a line:
+/// a 152-byte one spans three or four).
+template <typename T>
+inline void prefetchObject(const T* p) {
+    const uintptr_t first = reinterpret_cast<uintptr_t>(p) & ~uintptr_t(CacheLine - 1);
+    const uintptr_t last = reinterpret_cast<uintptr_t>(p) + sizeof(T) - 1;
+    for (uintptr_t a = first; a <= last; a += CacheLine)
+        __builtin_prefetch(reinterpret_cast<const void*>(a));
+}
+
 }  // namespace sgl

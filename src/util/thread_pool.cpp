@@ -67,10 +67,9 @@ void ThreadPool::runJob(int self) {
 
 void ThreadPool::workerLoop(int self) {
     uint64_t seen = 0;  // the last generation this worker joined
-    const auto fresh = [&] {
-        const uint64_t s = state_.load(std::memory_order_acquire);
-        return (s & 1) != 0 && (s >> 1) != seen;
-    };
+    // A state this worker may join: open, and not the job it last joined.
+    const auto joinable = [&](uint64_t s) { return (s & 1) != 0 && (s >> 1) != seen; };
+    const auto fresh = [&] { return joinable(state_.load(std::memory_order_acquire)); };
     for (;;) {
         if (!spinFor([&] { return stop_.load(std::memory_order_relaxed) || fresh(); })) {
             std::unique_lock<std::mutex> lock(m_);
@@ -82,7 +81,7 @@ void ThreadPool::workerLoop(int self) {
         // either the caller waits for this thread or this thread sees the job closed.
         inside_.fetch_add(1, std::memory_order_seq_cst);
         const uint64_t s = state_.load(std::memory_order_seq_cst);
-        if ((s & 1) != 0 && (s >> 1) != seen) {
+        if (joinable(s)) {
             seen = s >> 1;
             runJob(self);
         }
