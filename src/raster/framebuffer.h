@@ -42,6 +42,8 @@ public:
         const int row = yUp_ ? y : height_ - 1 - y;
         return colorBase_ + ptrdiff_t(row) * rowBytes_;
     }
+    /// colorRow(y + 1) - colorRow(y), bytes.
+    ptrdiff_t colorRowStep() const { return yUp_ ? rowBytes_ : -rowBytes_; }
     /// Stored depth keys (depth_format.h), width * height, row 0 at the bottom. Tiles of a
     /// deferred depth clear not yet applied hold old keys: resolveClears() first (below).
     uint32_t* depthKeys() { return depth_.data(); }

@@ -710,7 +710,7 @@ void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool read
                         __builtin_prefetch(v + ShadedVertices::VaryingOffset);
                 }
                 // The setup record of the one after that (a triangle's 152 bytes, a line's
-                // 112: a wireframe's line records missed the cache at their first read, 9% of
+                // 128: a wireframe's line records missed the cache at their first read, 9% of
                 // rasterizeLine's samples).
                 if (ic + 3 < cmds.size()) {
                     const uint32_t c3 = cmds[ic + 3];

@@ -51,26 +51,85 @@ double polygonOffset(const TriangleSetup& t, const PolygonOffset& po, DepthForma
 
 bool setupLine(const WindowVertex (&w)[2], const float* const (&vertex)[2], const float* provoking,
                float width, const PixelRect& clip, LineSetup& l) {
-    using setup_detail::snap, setup_detail::snappable, setup_detail::centresIn;
+    using namespace setup_detail;
+    constexpr int64_t S = SubPixelScale, Half = SubPixelScale / 2;
     if (!snappable(w[0]) || !snappable(w[1])) return false;
+    int64_t x[2], y[2];
     for (int i = 0; i < 2; ++i) {
-        l.x[i] = snap(w[i].x);
-        l.y[i] = snap(w[i].y);
+        x[i] = snap(w[i].x);
+        y[i] = snap(w[i].y);
         l.z[i] = w[i].z;
         l.invW[i] = w[i].invW;
         l.vertex[i] = vertex[i];
     }
-    if (l.x[0] == l.x[1] && l.y[0] == l.y[1]) return false;  // no direction: no fragments
+    if (x[0] == x[1] && y[0] == y[1]) return false;  // no direction: no fragments
     // Not std::clamp: it passes NaN through, and a NaN width makes the bounds below undefined.
-    l.width = width >= 1.0f ? std::min(width, MaxLineWidth) : 1.0f;
+    width = width >= 1.0f ? std::min(width, MaxLineWidth) : 1.0f;
+    l.rowsPerColumn = int16_t(width == 1.0f ? 1 : std::max(1, int(std::lround(width))));
     l.provoking = provoking;
     l.depthOffset = 0.0;
     l.frontFacing = true;
-    const int64_t pad = int64_t(std::ceil(l.width * 0.5f + 1.0f)) * SubPixelScale;
-    l.bounds = intersect(centresIn(std::min(l.x[0], l.x[1]) - pad, std::max(l.x[0], l.x[1]) + pad,
-                                   std::min(l.y[0], l.y[1]) - pad, std::max(l.y[0], l.y[1]) + pad),
+    const int64_t pad = int64_t(std::ceil(width * 0.5f + 1.0f)) * SubPixelScale;
+    l.bounds = intersect(centresIn(std::min(x[0], x[1]) - pad, std::max(x[0], x[1]) + pad,
+                                   std::min(y[0], y[1]) - pad, std::max(y[0], y[1]) + pad),
                          clip);
-    return !l.bounds.empty();
+    if (l.bounds.empty()) return false;
+
+    // GL 4.6 §14.5.1: an x-major line lights one column of `width` fragments for each pixel
+    // column whose centre the segment crosses; y-major lines likewise by rows. The centre
+    // interval is half-open in the direction of travel (start included, end excluded), the
+    // diamond-exit rule for segments whose ends are not on diamond edges.
+    const int64_t dx = x[1] - x[0], dy = y[1] - y[0];
+    l.xMajor = std::abs(dx) >= std::abs(dy);
+    const int64_t m0 = l.xMajor ? x[0] : y[0], n0 = l.xMajor ? y[0] : x[0];
+    const int64_t dm = l.xMajor ? dx : dy, dn = l.xMajor ? dy : dx;
+    // Major-axis pixel range: centres c with c in [m0, m1) (dm > 0) or (m1, m0] (dm < 0).
+    int64_t iLo, iHi;
+    if (dm > 0) {
+        iLo = ceilDivS(m0 - Half);
+        iHi = ceilDivS(m0 + dm - Half) - 1;
+    } else {
+        iLo = floorDivS(m0 + dm - Half) + 1;
+        iHi = floorDivS(m0 - Half);
+    }
+    // Diamond exit at the ends (GL 4.6 §14.5.1): the pixel whose diamond
+    // |x - xc| + |y - yc| < 1/2 holds the start is drawn, since the segment leaves it, and the
+    // pixel whose diamond holds the end is not, since the segment stops inside it. Between
+    // the ends, crossing a column's centre is crossing that column's diamond, so the centre
+    // rule above already is the diamond-exit rule there. (The diamond is symmetric in x and y,
+    // so the test reads the same in major/minor coordinates.)
+    auto diamondOf = [](int64_t m, int64_t n, int64_t& pm, int64_t& pn) {
+        pm = floorDivS(m);
+        pn = floorDivS(n);
+        return std::abs(m - (pm * S + Half)) + std::abs(n - (pn * S + Half)) < Half;
+    };
+    int64_t startMaj, startMin, em, en;
+    l.startInDiamond = diamondOf(m0, n0, startMaj, startMin);
+    if (l.startInDiamond) {
+        if (dm > 0)
+            iLo = std::min(iLo, startMaj);
+        else
+            iHi = std::max(iHi, startMaj);
+    }
+    if (diamondOf(m0 + dm, n0 + dn, em, en)) {
+        if (dm > 0 && iHi == em) iHi = em - 1;
+        if (dm < 0 && iLo == em) iLo = em + 1;
+    }
+    if (iLo > iHi) return false;  // no column: no fragments
+    // All below 2^31 in magnitude: snapped coordinates are (snappable; see the static_assert
+    // after setup_detail), and so are their differences.
+    l.m0 = int32_t(m0);
+    l.n0 = int32_t(n0);
+    l.dm = int32_t(dm);
+    l.dn = int32_t(dn);
+    l.iLo = int32_t(iLo);
+    l.iHi = int32_t(iHi);
+    l.startMaj = int32_t(startMaj);
+    l.startMin = int32_t(startMin);
+    const CeilDivSteps rows = lineRows(l, iLo);
+    l.rowQ = int32_t(rows.q);
+    l.rowR = rows.r;
+    return true;
 }
 
 bool setupPoint(const WindowVertex& w, const float* vertex, float size, const PixelRect& clip,

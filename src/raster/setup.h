@@ -70,18 +70,33 @@ struct TriangleSetup {
     const float* provoking; ///< supplies flat varyings
 };
 
-/// A line segment ready for rasterization (GL 4.6 §14.5).
+/// A line segment ready for rasterization (GL 4.6 §14.5), in major/minor form: m runs along
+/// the major axis (x when |dx| >= |dy|, else y) and n along the other, in sub-pixel units.
+/// What does not depend on the tile is worked out here, once per segment, rather than in every
+/// tile it crosses (rasterizeLine, tile_rasterizer.cpp, documents the rules).
 struct LineSetup {
-    int64_t x[2], y[2];     ///< snapped endpoints, sub-pixel units
+    int32_t m0, n0;  ///< snapped start
+    int32_t dm, dn;  ///< snapped end - start (dm != 0)
+    /// The major-axis pixels the segment lights, [iLo, iHi] (centres crossed, diamond exit
+    /// at the ends), before any rectangle; never empty.
+    int32_t iLo, iHi;
+    int32_t startMaj, startMin;  ///< the pixel whose diamond holds the start (startInDiamond)
+    /// The first minor-axis row of column iLo, ceil(a / d) = rowQ with a = rowQ d - rowR
+    /// (0 <= rowR < d = S |dm|), for rasterizeLine's row sequence (CeilDivSteps).
+    int32_t rowQ;
+    float invW[2];
+    int16_t rowsPerColumn;  ///< the width rounded to whole pixels (>= 1): rows lit per column
+    bool xMajor;
+    bool startInDiamond;
+    int64_t rowR;
     double z[2];
     double depthOffset;
-    float invW[2];
-    float width;            ///< pixels
     const float* vertex[2];
     const float* provoking;
     PixelRect bounds;
     bool frontFacing;
 };
+static_assert(sizeof(LineSetup) <= 128, "two cache lines");
 
 /// A point ready for rasterization (GL 4.6 §14.4).
 struct PointSetup {
@@ -150,6 +165,47 @@ inline PixelRect centresIn(int64_t xLo, int64_t xHi, int64_t yLo, int64_t yHi) {
     r.y0 = int(-((h - yLo) >> Shift));
     r.y1 = int((yHi - h) >> Shift);
     return r;
+}
+
+inline int64_t floorDiv(int64_t a, int64_t b) {
+    int64_t q = a / b;
+    if ((a % b != 0) && ((a < 0) != (b < 0))) --q;
+    return q;
+}
+inline int64_t ceilDiv(int64_t a, int64_t b) { return -floorDiv(-a, b); }
+// floorDiv and ceilDiv by S = 2^SubPixelBits: an arithmetic shift is floor division by a power
+// of two (C++20 defines >> of a negative value so).
+inline int64_t floorDivS(int64_t a) { return a >> SubPixelBits; }
+inline int64_t ceilDivS(int64_t a) { return -((-a) >> SubPixelBits); }
+
+// ceilDiv(a, d) for a sequence a, a + step, a + 2 step, ... with d > 0 and |step| <= d, without
+// a division per term: a = q d - r with 0 <= r < d is kept exactly, and each step moves q by
+// at most one either way.
+struct CeilDivSteps {
+    int64_t q, r, d, step;
+    CeilDivSteps(int64_t a, int64_t d_, int64_t step_) : q(ceilDiv(a, d_)), d(d_), step(step_) {
+        r = q * d - a;
+    }
+    CeilDivSteps(int64_t q_, int64_t r_, int64_t d_, int64_t step_)
+        : q(q_), r(r_), d(d_), step(step_) {}
+    void next() {
+        r -= step;  // a + step = q d - (r - step), with -d <= r - step < 2d
+        // Without branches: on a sloped line they follow the slope's digits.
+        const int64_t under = -int64_t(r < 0), over = -int64_t(r >= d);
+        r += (d & under) - (d & over);
+        q += over - under;
+    }
+};
+
+/// The first term of a line's minor-axis row sequence at major-axis pixel i: the rows j whose
+/// centre j S + S/2 lies in [N - w S/2, N + w S/2), N the segment's minor coordinate at the
+/// column's centre, start at ceil(a / (S |dm|)) (rasterizeLine).
+inline CeilDivSteps lineRows(const LineSetup& l, int64_t i) {
+    constexpr int64_t S = SubPixelScale, Half = SubPixelScale / 2;
+    const int64_t den = l.dm > 0 ? l.dm : -int64_t(l.dm), sgn = l.dm > 0 ? 1 : -1;
+    const int64_t num = int64_t(l.n0) * den + (i * S + Half - l.m0) * l.dn * sgn;
+    return CeilDivSteps(num - (int64_t(l.rowsPerColumn) * Half + Half) * den, S * den,
+                        S * l.dn * sgn);
 }
 
 }  // namespace setup_detail

@@ -17,33 +17,7 @@ namespace {
 constexpr int64_t S = SubPixelScale;
 constexpr int64_t Half = SubPixelScale / 2;
 
-int64_t floorDiv(int64_t a, int64_t b) {
-    int64_t q = a / b;
-    if ((a % b != 0) && ((a < 0) != (b < 0))) --q;
-    return q;
-}
-int64_t ceilDiv(int64_t a, int64_t b) { return -floorDiv(-a, b); }
-// floorDiv and ceilDiv by S = 2^SubPixelBits: an arithmetic shift is floor division by a power
-// of two (C++20 defines >> of a negative value so).
-int64_t floorDivS(int64_t a) { return a >> SubPixelBits; }
-int64_t ceilDivS(int64_t a) { return -((-a) >> SubPixelBits); }
-
-// ceilDiv(a, d) for a sequence a, a + step, a + 2 step, ... with d > 0 and |step| <= d, without
-// a division per term: a = q d - r with 0 <= r < d is kept exactly, and each step moves q by
-// at most one either way.
-struct CeilDivSteps {
-    int64_t q, r, d, step;
-    CeilDivSteps(int64_t a, int64_t d_, int64_t step_) : q(ceilDiv(a, d_)), d(d_), step(step_) {
-        r = q * d - a;
-    }
-    void next() {
-        r -= step;  // a + step = q d - (r - step), with -d <= r - step < 2d
-        // Without branches: on a sloped line they follow the slope's digits.
-        const int64_t under = -int64_t(r < 0), over = -int64_t(r >= d);
-        r += (d & under) - (d & over);
-        q += over - under;
-    }
-};
+using setup_detail::CeilDivSteps, setup_detail::floorDivS, setup_detail::lineRows;
 
 // Fills quad.varyings from per-vertex weights: `persp` are perspective-correct weights
 // (sum 1), `linear` screen-space barycentrics; n is 2 for lines, 3 for triangles.
@@ -171,58 +145,15 @@ int shadeDirect(const FragmentContext& ctx, int px, int py, const LineSetup& l, 
 int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRect& rect) {
     const PixelRect r = intersect(l.bounds, rect);
     if (r.empty()) return 0;
-    // GL 4.6 §14.5.1: an x-major line lights one column of `width` fragments for each pixel
-    // column whose centre the segment crosses; y-major lines likewise by rows. The centre
-    // interval is half-open in the direction of travel (start included, end excluded), the
-    // diamond-exit rule for segments whose ends are not on diamond edges.
-    const int64_t dx = l.x[1] - l.x[0], dy = l.y[1] - l.y[0];
-    const bool xMajor = std::abs(dx) >= std::abs(dy);
-    // Work in (major, minor) coordinates.
-    const int64_t m0 = xMajor ? l.x[0] : l.y[0], n0 = xMajor ? l.y[0] : l.x[0];
-    const int64_t dm = xMajor ? dx : dy, dn = xMajor ? dy : dx;
-    const int wi = l.width == 1.0f ? 1 : std::max(1, int(std::lround(l.width)));
-    const int64_t den = std::abs(dm);
-    const int64_t sgn = dm > 0 ? 1 : -1;
-    // Major-axis pixel range: centres c with c in [m0, m1) (dm > 0) or (m1, m0] (dm < 0).
-    int64_t iLo, iHi;
-    if (dm > 0) {
-        iLo = ceilDivS(m0 - Half);
-        iHi = ceilDivS(m0 + dm - Half) - 1;
-    } else {
-        iLo = floorDivS(m0 + dm - Half) + 1;
-        iHi = floorDivS(m0 - Half);
-    }
-    // Diamond exit at the ends (GL 4.6 §14.5.1): the pixel whose diamond
-    // |x - xc| + |y - yc| < 1/2 holds the start is drawn, since the segment leaves it, and the
-    // pixel whose diamond holds the end is not, since the segment stops inside it. Between
-    // the ends, crossing a column's centre is crossing that column's diamond, so the centre
-    // rule above already is the diamond-exit rule there. (The diamond is symmetric in x and y,
-    // so the test reads the same in major/minor coordinates.)
-    auto diamondOf = [](int64_t m, int64_t n, int64_t& pm, int64_t& pn) {
-        pm = floorDivS(m);
-        pn = floorDivS(n);
-        return std::abs(m - (pm * S + Half)) + std::abs(n - (pn * S + Half)) < Half;
-    };
-    bool startInDiamond = false;
-    int64_t startMaj = 0, startMin = 0;
-    {
-        int64_t em, en;
-        if (diamondOf(m0, n0, startMaj, startMin)) {
-            startInDiamond = true;
-            if (dm > 0)
-                iLo = std::min(iLo, startMaj);
-            else
-                iHi = std::max(iHi, startMaj);
-        }
-        if (diamondOf(m0 + dm, n0 + dn, em, en)) {
-            if (dm > 0 && iHi == em) iHi = em - 1;
-            if (dm < 0 && iLo == em) iLo = em + 1;
-        }
-    }
+    // GL 4.6 §14.5.1, in the major/minor form of setupLine: the major-axis pixels it found,
+    // [l.iLo, l.iHi] (centres crossed, diamond exit), within the rectangle.
+    const bool xMajor = l.xMajor;
+    const int64_t m0 = l.m0, dm = l.dm;
     const int rMajLo = xMajor ? r.x0 : r.y0, rMajHi = xMajor ? r.x1 : r.y1;
     const int rMinLo = xMajor ? r.y0 : r.x0, rMinHi = xMajor ? r.y1 : r.x1;
-    iLo = std::max<int64_t>(iLo, rMajLo);
-    iHi = std::min<int64_t>(iHi, rMajHi);
+    const int64_t iLo = std::max<int64_t>(l.iLo, rMajLo);
+    const int64_t iHi = std::min<int64_t>(l.iHi, rMajHi);
+    if (iLo > iHi) return 0;
 
     // The line parameter t of the centre c = i S + Half of major-axis pixel i, (c - m0) / dm,
     // unclamped. GL 4.6 (14.2) projects the centre onto the segment instead; the two agree on
@@ -249,19 +180,18 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
         per[1] = p1 / q;
     };
 
-    int written = 0;
-    if (iLo > iHi) return 0;
-    FragmentQuad quad;
+    // Minor coordinate of the segment at centre c = i S + Half: N = n0 + (c - m0) dn / dm,
+    // kept as the exact fraction num / den (den = |dm|); the rows j whose centre j S + Half
+    // lies in [N - wi S/2, N + wi S/2) run from ceil((num - (wi S/2 + Half) den) / (S den)) to
+    // ceil((num + (wi S/2 - Half) den) / (S den)) - 1. Each step in i adds S dn sgn to num,
+    // at most S den in magnitude (|dn| <= |dm| on the major axis). setupLine keeps the first
+    // sequence's term at l.iLo, so a segment that starts in this rectangle needs no division.
+    const int wi = l.rowsPerColumn;
+    const int64_t den = dm > 0 ? dm : -dm, sgn = dm > 0 ? 1 : -1;
+    CeilDivSteps lo = iLo == l.iLo ? CeilDivSteps(int64_t(l.rowQ), l.rowR, S * den, S * l.dn * sgn)
+                                   : lineRows(l, iLo);
     // A DirectColor program with replace-only fragment operations: the one fragment alone.
     const bool direct = ctx.directFast;
-    // Minor coordinate of the segment at centre c = i S + Half: N = n0 + (c - m0) dn / dm,
-    // kept as the exact fraction num / den; the rows j whose centre j S + Half lies in
-    // [N - wi S/2, N + wi S/2) run from ceil((num - (halfW + Half) den) / (S den)) to
-    // ceil((num + (halfW - Half) den) / (S den)) - 1. Each step in i adds S dn sgn to num,
-    // at most S den in magnitude (|dn| <= |dm| on the major axis).
-    const int64_t halfW = int64_t(wi) * Half;
-    const int64_t num0 = n0 * den + (iLo * S + Half - m0) * dn * sgn;
-    CeilDivSteps lo(num0 - (halfW + Half) * den, S * den, S * dn * sgn);
     if (direct && ctx.directColor.count == 0 && wi == 1) {
         // A width-1 line of a constant colour on replace-only fragment operations (a
         // wireframe), with one row per column: for width 1 the rows [lo.q, hi.q - 1] below are
@@ -269,16 +199,7 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
         // start pixel needs no case either: a start (m0, n0) in the diamond of pixel (pm, pn)
         // has |m0 - cm| + |n0 - cn| < S/2 about its centre, so at that column's centre cm the
         // segment's N = n0 + (cm - m0) dn / dm (|dn| <= |dm|) is within S/2 of cn, inside row
-        // pn: lo.q is startMin there. `pixel(px, py, i)` writes one and returns its count.
-        auto columns = [&](auto pixel) {
-            int n = 0;
-            for (int64_t i = iLo; i <= iHi; ++i, lo.next()) {
-                const int64_t j = lo.q;
-                if (j < rMinLo || j > rMinHi) continue;
-                n += pixel(int(xMajor ? i : j), int(xMajor ? j : i), i);
-            }
-            return n;
-        };
+        // pn: lo.q is startMin there.
         Framebuffer& fb = *ctx.framebuffer;
         const CompareFunc func = ctx.state->depthFunc;
         if (ctx.depthTest && ctx.depthWrite && fb.depthFormat() == DepthFormat::D24S8 &&
@@ -286,34 +207,55 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
             // The usual state: shadeDirect's work with the choices of format and function
             // made, the context's values in locals, and without a branch on the test, which a
             // wireframe's hidden edges make as good as random: the depth and colour are both
-            // written, with what they held where the test fails.
+            // written, with what they held where the test fails. Pixel (i, j) is at
+            // i * major + j * minor in each buffer (elements of depth, bytes of colour).
             uint32_t* const keys = fb.depthKeys();
-            const size_t fbw = size_t(fb.width());
+            uint8_t* const color0 = fb.colorRow(0);
+            const ptrdiff_t fbw = fb.width(), rowStep = fb.colorRowStep();
+            const ptrdiff_t depthMajor = xMajor ? 1 : fbw, depthMinor = xMajor ? fbw : 1;
+            const ptrdiff_t colorMajor = xMajor ? 4 : rowStep, colorMinor = xMajor ? rowStep : 4;
             const uint32_t packed = ctx.directPacked;
             auto tested = [&](auto lessEqual) {
-                return columns([&](int px, int py, int64_t i) {
+                int n = 0;
+                for (int64_t i = iLo; i <= iHi; ++i, lo.next()) {
+                    const int64_t j = lo.q;
+                    if (j < rMinLo || j > rMinHi) continue;
+                    // depthToKey of a depth clampDepth has put in [0, 1], whose own clamps
+                    // then change nothing.
                     const uint32_t key =
-                        depthToKey(DepthFormat::D24S8, clampDepth(depthAt(tAt(i))));
-                    uint32_t* const stored = keys + size_t(py) * fbw + size_t(px);
+                        uint32_t(nearbyintNonNegative(clampDepth(depthAt(tAt(i))) * 16777215.0));
+                    uint32_t* const stored = keys + (i * depthMajor + j * depthMinor);
                     const uint32_t old = *stored;
                     const bool pass = decltype(lessEqual)::value ? key <= old : key < old;
                     *stored = pass ? key : old;
-                    uint8_t* const dst = fb.color(px, py);
+                    uint8_t* const dst = color0 + (i * colorMajor + j * colorMinor);
                     uint32_t colour;
                     std::memcpy(&colour, dst, 4);
                     colour = pass ? packed : colour;
                     std::memcpy(dst, &colour, 4);
-                    return pass ? 1 : 0;
-                });
+                    n += pass;
+                }
+                return n;
             };
             return func == CompareFunc::Less ? tested(std::false_type{}) : tested(std::true_type{});
         }
-        return columns([&](int px, int py, int64_t) { return shadeDirect(ctx, px, py, l, param); });
+        int n = 0;
+        for (int64_t i = iLo; i <= iHi; ++i, lo.next()) {
+            const int64_t j = lo.q;
+            if (j < rMinLo || j > rMinHi) continue;
+            n += shadeDirect(ctx, int(xMajor ? i : j), int(xMajor ? j : i), l, param);
+        }
+        return n;
     }
-    CeilDivSteps hi(num0 + (halfW - Half) * den, S * den, S * dn * sgn);
+    int written = 0;
+    FragmentQuad quad;
+    const int64_t halfW = int64_t(wi) * Half;
+    const int64_t num0 = int64_t(l.n0) * den + (iLo * S + Half - m0) * l.dn * sgn;
+    CeilDivSteps hi(num0 + (halfW - Half) * den, S * den, S * l.dn * sgn);
     for (int64_t i = iLo; i <= iHi; ++i, lo.next(), hi.next()) {
         int64_t jLo = lo.q, jHi = hi.q - 1;
-        if (startInDiamond && i == startMaj && wi == 1) jLo = jHi = startMin;  // the start pixel
+        if (l.startInDiamond && i == l.startMaj && wi == 1)
+            jLo = jHi = l.startMin;  // the start pixel
         for (int64_t j = std::max<int64_t>(jLo, rMinLo); j <= std::min<int64_t>(jHi, rMinHi); ++j) {
             const int px = int(xMajor ? i : j), py = int(xMajor ? j : i);
             if (direct)
