@@ -32,6 +32,9 @@ FragmentContext FragmentContext::make(const PipelineState& s, const Program& p, 
     c.colorWriteAll = s.colorWrite[0] && s.colorWrite[1] && s.colorWrite[2] && s.colorWrite[3];
     c.colorWriteAny = s.colorWrite[0] || s.colorWrite[1] || s.colorWrite[2] || s.colorWrite[3];
     c.directFast = c.direct && !c.blend && c.colorWriteAll && !c.writesDepth;
+    c.wireFast = c.directFast && c.directColor.count == 0 && c.depthWrite &&
+                 fb.depthFormat() == DepthFormat::D24S8 &&
+                 (s.depthFunc == CompareFunc::Less || s.depthFunc == CompareFunc::LessEqual);
     c.triangleKernel = selectTriangleKernel(c);
     c.smallTriangleBlocks = smallTriangleBlocksEnabled();
     return c;

@@ -66,6 +66,9 @@ struct FragmentContext {
     /// direct, with replace-only fragment operations (no blending, every channel written, no
     /// gl_FragDepth): the rasterizer computes the colour itself and never calls fragment().
     bool directFast = false;
+    /// directFast with a colour of constants, depth test and writes on, D24S8, Less or
+    /// LessEqual: width-1 lines take rasterizeWireLine (tile_rasterizer.h).
+    bool wireFast = false;
     DirectColor directColor;
     uint32_t directPacked = 0;  ///< directColor.constant as RGBA8 bytes (floatToRgba8)
     /// Whether any varying of the layout is Smooth / NoPerspective (the interpolation weights

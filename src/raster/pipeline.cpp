@@ -540,11 +540,11 @@ void Renderer::emitLine(const float* a, const float* c, const float* provoking, 
         w[1] = b.window.apply(e1);
     }
     const float* const ends[2] = {e0, e1};
-    LineSetup l;
+    LineSetup& l = k.lines.next();
     if (!setupLine(w, ends, provoking, width, b.clip, l)) return;
     l.depthOffset = depthOffset;
     l.frontFacing = frontFacing;
-    k.lines.push_back(l);
+    k.lines.push();
     submit(k, makeCommand(CommandKind::Line, uint32_t(k.lines.size() - 1)), l.bounds, b.deferAll);
 }
 

@@ -85,8 +85,8 @@ private:
                                      const DrawCall& call);
     /// Set-up records written where they will stay: next() is the slot past the last (its
     /// contents are whatever it held), push() keeps what was written there. The front end sets
-    /// a triangle up in place this way, where building it aside and appending it copied 152
-    /// bytes per triangle. Capacity is kept from batch to batch.
+    /// a triangle or a line up in place this way, where building it aside and appending it
+    /// copied its 152 or 128 bytes. Capacity is kept from batch to batch.
     template <class T>
     class Records {
       public:
@@ -125,7 +125,7 @@ private:
     /// line (128: the pair of lines that x86 cores prefetch together).
     struct alignas(128) Chunk {
         Records<TriangleSetup> triangles;
-        std::vector<LineSetup> lines;
+        Records<LineSetup> lines;
         std::vector<PointSetup> points;
         std::vector<uint32_t> order;  ///< painter's mode: the commands, to be sorted
         Arena arena;

@@ -140,9 +140,65 @@ int shadeDirect(const FragmentContext& ctx, int px, int py, const LineSetup& l, 
     return 1;
 }
 
+// rasterizeLineGeneral's pixels for a width-1 line of a constant colour in the common
+// depth-tested state (FragmentContext::wireFast: a wireframe), in a function of its own: the
+// general one's frame (a FragmentQuad, its lambdas' captures) cost every segment of a
+// wireframe ~100 instructions. Its steps for a constant colour of width 1 (one row per
+// column, lo.q; see there), with the choices of format, function and colour made. The test's
+// outcome is not branched on (a wireframe's hidden edges make it as good as random): the depth
+// and colour are both written, with what they held where the test fails.
+template <bool LessEqual>
+int wireLine(const FragmentContext& ctx, const LineSetup& l, const PixelRect& rect) {
+    const PixelRect r = intersect(l.bounds, rect);
+    const bool xMajor = l.xMajor;
+    const int rMajLo = xMajor ? r.x0 : r.y0, rMajHi = xMajor ? r.x1 : r.y1;
+    const int64_t rMinLo = xMajor ? r.y0 : r.x0, rMinHi = xMajor ? r.y1 : r.x1;
+    const int64_t iLo = std::max<int64_t>(l.iLo, rMajLo), iHi = std::min<int64_t>(l.iHi, rMajHi);
+    if (iLo > iHi || rMinLo > rMinHi) return 0;
+    const int64_t m0 = l.m0, dm = l.dm, den = dm > 0 ? dm : -dm, sgn = dm > 0 ? 1 : -1;
+    CeilDivSteps lo = iLo == l.iLo ? CeilDivSteps(int64_t(l.rowQ), l.rowR, S * den, S * l.dn * sgn)
+                                   : lineRows(l, iLo);
+    const double zStart = l.z[0], dz = l.z[1] - l.z[0], offset = l.depthOffset, d = double(dm);
+    // Pixel (i, j) is at i * major + j * minor in each buffer (elements of depth, bytes of
+    // colour).
+    Framebuffer& fb = *ctx.framebuffer;
+    uint32_t* const keys = fb.depthKeys();
+    uint8_t* const color0 = fb.colorRow(0);
+    const ptrdiff_t fbw = fb.width(), rowStep = fb.colorRowStep();
+    const ptrdiff_t depthMajor = xMajor ? 1 : fbw, depthMinor = xMajor ? fbw : 1;
+    const ptrdiff_t colorMajor = xMajor ? 4 : rowStep, colorMinor = xMajor ? rowStep : 4;
+    const uint32_t packed = ctx.directPacked;
+    int n = 0;
+    for (int64_t i = iLo; i <= iHi; ++i, lo.next()) {
+        const int64_t j = lo.q;
+        if (j < rMinLo || j > rMinHi) continue;
+        // rasterizeLineGeneral's tAt and depthAt, then depthToKey of a depth clampDepth has
+        // put in [0, 1], whose own clamps change nothing.
+        const double t = double(i * S + Half - m0) / d;
+        const uint32_t key =
+            uint32_t(nearbyintNonNegative(clampDepth(zStart + t * dz + offset) * 16777215.0));
+        uint32_t* const stored = keys + (i * depthMajor + j * depthMinor);
+        const uint32_t old = *stored;
+        const bool pass = LessEqual ? key <= old : key < old;
+        *stored = pass ? key : old;
+        uint8_t* const dst = color0 + (i * colorMajor + j * colorMinor);
+        uint32_t colour;
+        std::memcpy(&colour, dst, 4);
+        colour = pass ? packed : colour;
+        std::memcpy(dst, &colour, 4);
+        n += pass;
+    }
+    return n;
+}
+
 }  // namespace
 
-int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRect& rect) {
+int rasterizeWireLine(const FragmentContext& ctx, const LineSetup& l, const PixelRect& rect) {
+    return ctx.state->depthFunc == CompareFunc::LessEqual ? wireLine<true>(ctx, l, rect)
+                                                          : wireLine<false>(ctx, l, rect);
+}
+
+int rasterizeLineGeneral(const FragmentContext& ctx, const LineSetup& l, const PixelRect& rect) {
     const PixelRect r = intersect(l.bounds, rect);
     if (r.empty()) return 0;
     // GL 4.6 §14.5.1, in the major/minor form of setupLine: the major-axis pixels it found,
@@ -200,45 +256,6 @@ int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRec
         // has |m0 - cm| + |n0 - cn| < S/2 about its centre, so at that column's centre cm the
         // segment's N = n0 + (cm - m0) dn / dm (|dn| <= |dm|) is within S/2 of cn, inside row
         // pn: lo.q is startMin there.
-        Framebuffer& fb = *ctx.framebuffer;
-        const CompareFunc func = ctx.state->depthFunc;
-        if (ctx.depthTest && ctx.depthWrite && fb.depthFormat() == DepthFormat::D24S8 &&
-            (func == CompareFunc::Less || func == CompareFunc::LessEqual)) {
-            // The usual state: shadeDirect's work with the choices of format and function
-            // made, the context's values in locals, and without a branch on the test, which a
-            // wireframe's hidden edges make as good as random: the depth and colour are both
-            // written, with what they held where the test fails. Pixel (i, j) is at
-            // i * major + j * minor in each buffer (elements of depth, bytes of colour).
-            uint32_t* const keys = fb.depthKeys();
-            uint8_t* const color0 = fb.colorRow(0);
-            const ptrdiff_t fbw = fb.width(), rowStep = fb.colorRowStep();
-            const ptrdiff_t depthMajor = xMajor ? 1 : fbw, depthMinor = xMajor ? fbw : 1;
-            const ptrdiff_t colorMajor = xMajor ? 4 : rowStep, colorMinor = xMajor ? rowStep : 4;
-            const uint32_t packed = ctx.directPacked;
-            auto tested = [&](auto lessEqual) {
-                int n = 0;
-                for (int64_t i = iLo; i <= iHi; ++i, lo.next()) {
-                    const int64_t j = lo.q;
-                    if (j < rMinLo || j > rMinHi) continue;
-                    // depthToKey of a depth clampDepth has put in [0, 1], whose own clamps
-                    // then change nothing.
-                    const uint32_t key =
-                        uint32_t(nearbyintNonNegative(clampDepth(depthAt(tAt(i))) * 16777215.0));
-                    uint32_t* const stored = keys + (i * depthMajor + j * depthMinor);
-                    const uint32_t old = *stored;
-                    const bool pass = decltype(lessEqual)::value ? key <= old : key < old;
-                    *stored = pass ? key : old;
-                    uint8_t* const dst = color0 + (i * colorMajor + j * colorMinor);
-                    uint32_t colour;
-                    std::memcpy(&colour, dst, 4);
-                    colour = pass ? packed : colour;
-                    std::memcpy(dst, &colour, 4);
-                    n += pass;
-                }
-                return n;
-            };
-            return func == CompareFunc::Less ? tested(std::false_type{}) : tested(std::true_type{});
-        }
         int n = 0;
         for (int64_t i = iLo; i <= iHi; ++i, lo.next()) {
             const int64_t j = lo.q;

@@ -48,7 +48,14 @@ void finishTileVisit(const FragmentContext& ctx, KernelScratch& scratch);
 /// The calling thread's storage for the deferred varyings of a tile, `components` floats per
 /// pixel (KernelScratch::Deferred); grown as needed, kept for the thread's life.
 float* deferredVaryings(int components);
-int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRect& rect);
+int rasterizeLineGeneral(const FragmentContext& ctx, const LineSetup& l, const PixelRect& rect);
+/// rasterizeLineGeneral for a width-1 line in a FragmentContext::wireFast state.
+int rasterizeWireLine(const FragmentContext& ctx, const LineSetup& l, const PixelRect& rect);
+/// Rasterizes `l` within `rect` (GL 4.6 §14.5.1). Returns the number of fragments written.
+inline int rasterizeLine(const FragmentContext& ctx, const LineSetup& l, const PixelRect& rect) {
+    return ctx.wireFast && l.rowsPerColumn == 1 ? rasterizeWireLine(ctx, l, rect)
+                                                : rasterizeLineGeneral(ctx, l, rect);
+}
 int rasterizePoint(const FragmentContext& ctx, const PointSetup& p, const PixelRect& rect);
 
 }  // namespace sgl
