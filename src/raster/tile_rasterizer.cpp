@@ -6,6 +6,9 @@
 #include <cmath>
 #include <cstring>
 #include <type_traits>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "raster/limits.h"
 #include "raster/vertex_processor.h"
@@ -52,7 +55,17 @@ void interpolate(const VaryingLayout& layout, const float* const* vertex, const 
     }
 }
 
-double clampDepth(double z) { return z > 0.0 ? (z < 1.0 ? z : 1.0) : 0.0; }
+// z > 0 ? (z < 1 ? z : 1) : 0, so NaN and -0 give +0. MAXSD is x > y ? x : y and MINSD
+// x < y ? x : y, NaN included: the same value without the branches GCC makes of the
+// selects (the wireframe loop's depth).
+double clampDepth(double z) {
+#if defined(__SSE2__)
+    const __m128d v = _mm_max_sd(_mm_set_sd(z), _mm_setzero_pd());
+    return _mm_cvtsd_f64(_mm_min_sd(v, _mm_set_sd(1.0)));
+#else
+    return z > 0.0 ? (z < 1.0 ? z : 1.0) : 0.0;
+#endif
+}
 
 }  // namespace
 
@@ -147,10 +160,10 @@ int shadeDirect(const FragmentContext& ctx, int px, int py, const LineSetup& l, 
 // column, lo.q; see there), with the choices of format, function and colour made. The test's
 // outcome is not branched on (a wireframe's hidden edges make it as good as random): the depth
 // and colour are both written, with what they held where the test fails.
-template <bool LessEqual>
+template <bool LessEqual, bool XMajor>
 int wireLine(const FragmentContext& ctx, const LineSetup& l, const PixelRect& rect) {
     const PixelRect r = intersect(l.bounds, rect);
-    const bool xMajor = l.xMajor;
+    constexpr bool xMajor = XMajor;
     const int rMajLo = xMajor ? r.x0 : r.y0, rMajHi = xMajor ? r.x1 : r.y1;
     const int64_t rMinLo = xMajor ? r.y0 : r.x0, rMinHi = xMajor ? r.y1 : r.x1;
     const int64_t iLo = std::max<int64_t>(l.iLo, rMajLo), iHi = std::min<int64_t>(l.iHi, rMajHi);
@@ -171,7 +184,7 @@ int wireLine(const FragmentContext& ctx, const LineSetup& l, const PixelRect& re
     int n = 0;
     for (int64_t i = iLo; i <= iHi; ++i, lo.next()) {
         const int64_t j = lo.q;
-        if (j < rMinLo || j > rMinHi) continue;
+        if (uint64_t(j - rMinLo) > uint64_t(rMinHi - rMinLo)) continue;  // j outside [lo, hi]
         // rasterizeLineGeneral's tAt and depthAt, then depthToKey of a depth clampDepth has
         // put in [0, 1], whose own clamps change nothing.
         const double t = double(i * S + Half - m0) / d;
@@ -194,8 +207,10 @@ int wireLine(const FragmentContext& ctx, const LineSetup& l, const PixelRect& re
 }  // namespace
 
 int rasterizeWireLine(const FragmentContext& ctx, const LineSetup& l, const PixelRect& rect) {
-    return ctx.state->depthFunc == CompareFunc::LessEqual ? wireLine<true>(ctx, l, rect)
-                                                          : wireLine<false>(ctx, l, rect);
+    const bool lessEqual = ctx.state->depthFunc == CompareFunc::LessEqual;
+    if (l.xMajor)
+        return lessEqual ? wireLine<true, true>(ctx, l, rect) : wireLine<false, true>(ctx, l, rect);
+    return lessEqual ? wireLine<true, false>(ctx, l, rect) : wireLine<false, false>(ctx, l, rect);
 }
 
 int rasterizeLineGeneral(const FragmentContext& ctx, const LineSetup& l, const PixelRect& rect) {
