@@ -593,29 +593,49 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
     for (int k = 0; k < 3; ++k)
         origin[k] = t.a[k] * (qx0 * S + Half) + t.b[k] * (qy0 * S + Half) + t.c[k];
 
-    // A small triangle: its pixels in this rectangle lie in the 8x8-pixel block at (qx0, qy0)
-    // (84% of the kernel calls of the 75K-triangle bunny at 1920x1080). The coverage of the
-    // whole block is computed at once in 32-bit lanes, then its covered quads are shaded in
-    // row order. The edge values there are E = origin + a S dx + b S dy with 0 <= dx <= 7 and
+    // A small triangle: its pixels in this rectangle lie in the 16x16 pixels at (qx0, qy0),
+    // one to four 8x8-pixel blocks (one for about 80% of the kernel calls of the 75K-triangle
+    // bunny at 1920x1080, two to four for nearly all the rest, which took the general path
+    // below until 2026-12-25: bunny lambert 1080p, 1 thread, -6%, its mispredicted branches
+    // -17% in cachegrind's model). The coverage of a whole block is computed at once in
+    // 32-bit lanes, then its covered quads are shaded in row order, block after block (quads
+    // of one triangle do not overlap, so their order does not change the pixels). The edge
+    // values there are E = o + a S dx + b S dy, o a block's origin, with 0 <= dx <= 7 and
     // 0 <= dy <= 8 pixels (the row after the last is stepped to but not used): with
-    // |a|, |b| <= 2^13 and |origin| <= 2^29 (smallEnough) every one is below 2^30 in
-    // magnitude, so the 32-bit sums are exact and the same integers as the doubles of the
-    // general path, which any lane width computes alike.
-    // The block's quads must all lie in `rect` (r is inside it): rect's edges are quad edges,
+    // |a|, |b| <= 2^13 and |o| <= 2^29 (smallEnough, for every block's origin) every one is
+    // below 2^30 in magnitude, so the 32-bit sums are exact and the same integers as the
+    // doubles of the general path, which any lane width computes alike.
+    // The blocks' quads must all lie in `rect` (r is inside it): rect's edges are quad edges,
     // as a tile's are (64-pixel tiles of a framebuffer of even size, no odd scissor).
     const bool quadAligned = !(rect.x0 & 1) && !(rect.y0 & 1) && (rect.x1 & 1) && (rect.y1 & 1);
-    if (r.x1 - qx0 < 8 && r.y1 - qy0 < 8 && quadAligned && smallEnough(t, origin) &&
-        ctx.smallTriangleBlocks) {
+    const int lastBlockX = (r.x1 - qx0) >> 3, lastBlockY = (r.y1 - qy0) >> 3;
+    int64_t blockOrigin[2][2][3];  // [by][bx][k]
+    auto blocksSmall = [&]() SGL_SIMD_INLINE_LAMBDA {
+        if (lastBlockX > 1 || lastBlockY > 1 || !quadAligned || !ctx.smallTriangleBlocks)
+            return false;
+        bool small = true;
+        for (int by = 0; by <= lastBlockY; ++by)
+            for (int bx = 0; bx <= lastBlockX; ++bx) {
+                int64_t (&o)[3] = blockOrigin[by][bx];
+                for (int k = 0; k < 3; ++k)
+                    o[k] = origin[k] + t.a[k] * (8 * S) * bx + t.b[k] * (8 * S) * by;
+                small = small && smallEnough(t, o);
+            }
+        return small;
+    };
+    if (blocksSmall()) {
         // Lane i of a vector holds pixel (dx, dy) of two quads side by side: lanes 0..3 the
         // quad at x offset 0, lanes 4..7 the one at 2 (in each, 0 and 1 on the lower row).
         const I8 laneDx = I8::of(0, 1, 0, 1, 2, 3, 2, 3), laneDy = I8::of(0, 0, 1, 1, 0, 0, 1, 1);
         // Quad-major edge values: quad q = 4 * (its row) + (its column) at [4q, 4q + 4).
         // (Named vectors rather than arrays indexed in loops, which GCC keeps in memory.)
         alignas(32) int32_t edge[3][64];
-        auto lanes = [&](int k) SGL_SIMD_INLINE_LAMBDA {
-            return I8::splat(int32_t(origin[k])) + I8::splat(int32_t(t.a[k] * S)) * laneDx +
-                   I8::splat(int32_t(t.b[k] * S)) * laneDy;
-        };
+        const I8 dx0 = I8::splat(int32_t(t.a[0] * S)) * laneDx +
+                       I8::splat(int32_t(t.b[0] * S)) * laneDy,
+                 dx1 = I8::splat(int32_t(t.a[1] * S)) * laneDx +
+                       I8::splat(int32_t(t.b[1] * S)) * laneDy,
+                 dx2 = I8::splat(int32_t(t.a[2] * S)) * laneDx +
+                       I8::splat(int32_t(t.b[2] * S)) * laneDy;
         // E + bias >= 0  <=>  E > -1 - bias; a quad pair to the right adds 4 a S, a quad row up
         // 2 b S.
         const I8 thr0 = I8::splat(-1 - t.bias[0]), thr1 = I8::splat(-1 - t.bias[1]),
@@ -625,42 +645,52 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
                  right2 = I8::splat(int32_t(4 * t.a[2] * S));
         const I8 up0 = I8::splat(int32_t(2 * t.b[0] * S)), up1 = I8::splat(int32_t(2 * t.b[1] * S)),
                  up2 = I8::splat(int32_t(2 * t.b[2] * S));
-        I8 row0 = lanes(0), row1 = lanes(1), row2 = lanes(2);
-        const int rows = ((r.y1 - qy0) >> 1) + 1;
-        const bool twoPairs = r.x1 - qx0 >= 4;
-        uint64_t covered = 0;  // bit 4q + i: lane i of quad q
-        auto pair = [&](int q, I8 e0, I8 e1, I8 e2) SGL_SIMD_INLINE_LAMBDA {
-            e0.store(&edge[0][4 * q]);
-            e1.store(&edge[1][4 * q]);
-            e2.store(&edge[2][4 * q]);
-            covered |= uint64_t(movemask((e0 > thr0) & (e1 > thr1) & (e2 > thr2))) << (4 * q);
-        };
-        for (int qr = 0; qr < rows; ++qr) {
-            pair(4 * qr, row0, row1, row2);
-            if (twoPairs) pair(4 * qr + 2, row0 + right0, row1 + right1, row2 + right2);
-            row0 = row0 + up0;
-            row1 = row1 + up1;
-            row2 = row2 + up2;
-        }
-        // Lanes outside the rectangle (tile, viewport, scissor) are not covered.
-        covered &= blockMasks.columns[r.x0 - qx0][r.x1 - qx0] & blockMasks.rows[r.y0 - qy0][r.y1 - qy0];
-        // The block's first pixel row in the depth and colour buffers, and the steps to the next.
-        const size_t depth0 = size_t(qy0) * fbw;
-        uint8_t* const color0 = fb.colorRow(qy0);
-        const ptrdiff_t colorStep = fb.colorRow(qy0 + 1) - color0;
-        while (covered) {
-            const int bit = __builtin_ctzll(covered) & ~3, q = bit >> 2;
-            const uint32_t mask = uint32_t(covered >> bit) & 0xfu;
-            covered &= ~(uint64_t(0xf) << bit);
-            const int qr = q >> 2;
-            const size_t d = depth0 + size_t(2 * qr) * fbw;
-            uint8_t* const c = color0 + 2 * qr * colorStep;
-            const QuadRow row{d, d + fbw, c, c + colorStep, true};
-            written += shadeQuad(row, qx0 + 2 * (q & 3), qy0 + 2 * qr, mask,
-                                 toDouble(I4::load(&edge[0][bit])),
-                                 toDouble(I4::load(&edge[1][bit])),
-                                 toDouble(I4::load(&edge[2][bit])), true);
-        }
+        const ptrdiff_t colorStep = fb.colorRowStep();
+        for (int by = 0; by <= lastBlockY; ++by)
+            for (int bx = 0; bx <= lastBlockX; ++bx) {
+                const int bqx = qx0 + 8 * bx, bqy = qy0 + 8 * by;
+                // r in the block's pixel coordinates, 0 .. 7.
+                const int x0 = std::max(r.x0 - bqx, 0), x1 = std::min(r.x1 - bqx, 7);
+                const int y0 = std::max(r.y0 - bqy, 0), y1 = std::min(r.y1 - bqy, 7);
+                const int64_t (&o)[3] = blockOrigin[by][bx];
+                I8 row0 = I8::splat(int32_t(o[0])) + dx0, row1 = I8::splat(int32_t(o[1])) + dx1,
+                   row2 = I8::splat(int32_t(o[2])) + dx2;
+                const int rows = (y1 >> 1) + 1;
+                const bool twoPairs = x1 >= 4;
+                uint64_t covered = 0;  // bit 4q + i: lane i of quad q
+                auto pair = [&](int q, I8 e0, I8 e1, I8 e2) SGL_SIMD_INLINE_LAMBDA {
+                    e0.store(&edge[0][4 * q]);
+                    e1.store(&edge[1][4 * q]);
+                    e2.store(&edge[2][4 * q]);
+                    covered |= uint64_t(movemask((e0 > thr0) & (e1 > thr1) & (e2 > thr2)))
+                               << (4 * q);
+                };
+                for (int qr = 0; qr < rows; ++qr) {
+                    pair(4 * qr, row0, row1, row2);
+                    if (twoPairs) pair(4 * qr + 2, row0 + right0, row1 + right1, row2 + right2);
+                    row0 = row0 + up0;
+                    row1 = row1 + up1;
+                    row2 = row2 + up2;
+                }
+                // Lanes outside the rectangle (tile, viewport, scissor) are not covered.
+                covered &= blockMasks.columns[x0][x1] & blockMasks.rows[y0][y1];
+                // The block's first pixel row in the depth and colour buffers.
+                const size_t depth0 = size_t(bqy) * fbw;
+                uint8_t* const color0 = fb.colorRow(bqy);
+                while (covered) {
+                    const int bit = __builtin_ctzll(covered) & ~3, q = bit >> 2;
+                    const uint32_t mask = uint32_t(covered >> bit) & 0xfu;
+                    covered &= ~(uint64_t(0xf) << bit);
+                    const int qr = q >> 2;
+                    const size_t d = depth0 + size_t(2 * qr) * fbw;
+                    uint8_t* const c = color0 + 2 * qr * colorStep;
+                    const QuadRow row{d, d + fbw, c, c + colorStep, true};
+                    written += shadeQuad(row, bqx + 2 * (q & 3), bqy + 2 * qr, mask,
+                                         toDouble(I4::load(&edge[0][bit])),
+                                         toDouble(I4::load(&edge[1][bit])),
+                                         toDouble(I4::load(&edge[2][bit])), true);
+                }
+            }
         if (batched) written += shadeBatch();
         return written;
     }
