@@ -8,10 +8,12 @@
 #include <cstring>
 #include <limits>
 #include <new>
+#include <vector>
 
 #include "gl/context.h"
 #include "gl/enums.h"
 #include "shader/builtin_programs.h"
+#include "util/thread_pool.h"
 
 namespace sgl::gl {
 
@@ -329,7 +331,7 @@ uint32_t maxIndexOf(const unsigned char* p, size_t count) {
     }
     return m;
 }
-uint32_t maxIndex(GLenum type, const unsigned char* p, size_t count) {
+uint32_t maxIndexSerial(GLenum type, const unsigned char* p, size_t count) {
     switch (type) {
         case GL_UNSIGNED_BYTE:
             return maxIndexOf<uint8_t>(p, count);
@@ -339,9 +341,23 @@ uint32_t maxIndex(GLenum type, const unsigned char* p, size_t count) {
             return maxIndexOf<uint32_t>(p, count);
     }
 }
-
 int indexBytes(GLenum type) {
     return type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2 : 4;
+}
+/// maxIndexSerial, on the renderer's threads in runs of 64K indices for a large draw (the 3M
+/// indices of the 1M-triangle sphere were ~2% of its GL frame on two threads, done on one).
+/// The largest is the same whatever the split.
+uint32_t maxIndex(GLenum type, const unsigned char* p, size_t count) {
+    constexpr size_t Run = size_t(1) << 16;
+    if (count <= 2 * Run) return maxIndexSerial(type, p, count);
+    const size_t bytes = size_t(indexBytes(type));
+    const uint32_t runs = uint32_t((count + Run - 1) / Run);
+    std::vector<uint32_t> largest(runs);
+    ThreadPool::shared().parallelFor(runs, [&](uint32_t r) {
+        const size_t first = size_t(r) * Run;
+        largest[r] = maxIndexSerial(type, p + first * bytes, std::min(Run, count - first));
+    });
+    return *std::max_element(largest.begin(), largest.end());
 }
 
 }  // namespace

@@ -449,6 +449,43 @@ TEST_F(GlStress, DrawElementsWithOutOfRangeIndicesNeverReadsPastTheBuffer) {
     EXPECT_EQ(errorName(glGetError()), errorName(GL_NO_ERROR));
 }
 
+// glDrawElements finds the largest index (the vertex count of client arrays) in runs on the
+// renderer's threads when a draw has more than 2 * 64K indices. Points with client arrays: every
+// index 0 but one, which names vertex 1 (drawn at its own pixel) from the first, a middle or
+// the last run, or from the last index of a draw that ends inside a run; a largest index
+// missed would leave vertex 1 outside the arrays, and its point undrawn.
+TEST_F(GlStress, DrawElementsFindsTheLargestIndexInEveryRun) {
+    glDisable(GL_BLEND);
+    const GLfloat pos[4] = {10.5f, 10.5f, 300.5f, 200.5f};  // window coordinates (glOrtho)
+    glEnableClientState(GL_VERTEX_ARRAY);
+    glVertexPointer(2, GL_FLOAT, 0, pos);
+    glColor3ub(255, 255, 255);
+    constexpr size_t Run = size_t(1) << 16;
+    for (const size_t count : {3 * Run, 5 * Run + 17}) {
+        for (const size_t at : {size_t(0), Run + 5, 2 * Run, count - 1}) {
+            SCOPED_TRACE(::testing::Message() << count << " indices, vertex 1 at " << at);
+            glClear(GL_COLOR_BUFFER_BIT);
+            std::vector<GLuint> idx32(count, 0);
+            idx32[at] = 1;
+            glDrawElements(GL_POINTS, GLsizei(count), GL_UNSIGNED_INT, idx32.data());
+            EXPECT_EQ(ctx().px(300, 200)[0], 255) << "32-bit indices";
+            EXPECT_EQ(ctx().px(10, 10)[0], 255);
+            glClear(GL_COLOR_BUFFER_BIT);
+            std::vector<GLushort> idx16(count, 0);
+            idx16[at] = 1;
+            glDrawElements(GL_POINTS, GLsizei(count), GL_UNSIGNED_SHORT, idx16.data());
+            EXPECT_EQ(ctx().px(300, 200)[0], 255) << "16-bit indices";
+            glClear(GL_COLOR_BUFFER_BIT);
+            std::vector<GLubyte> idx8(count, 0);
+            idx8[at] = 1;
+            glDrawElements(GL_POINTS, GLsizei(count), GL_UNSIGNED_BYTE, idx8.data());
+            EXPECT_EQ(ctx().px(300, 200)[0], 255) << "8-bit indices";
+        }
+    }
+    glDisableClientState(GL_VERTEX_ARRAY);
+    EXPECT_EQ(errorName(glGetError()), errorName(GL_NO_ERROR));
+}
+
 // ---- Huge, negative, NaN and infinite arguments ------------------------------------------
 
 /// Draws a triangle covering the whole target in `rgb` and checks pixel (x, y) took it.
