@@ -648,6 +648,27 @@ void prefetchTile(Framebuffer& fb, const PixelRect& r) {
 
 }  // namespace
 
+std::vector<uint32_t> tileOrder(int tilesX, int tilesY, int threads) {
+    const size_t t = size_t(std::max(threads, 1));
+    std::vector<std::vector<uint32_t>> own(t);
+    for (int ty = 0; ty < tilesY; ++ty)
+        for (int tx = 0; tx < tilesX; ++tx)
+            own[size_t(ty) % t].push_back(uint32_t(ty * tilesX + tx));
+    const size_t n = size_t(std::max(tilesX, 0)) * size_t(std::max(tilesY, 0));
+    std::vector<uint32_t> order(n);
+    std::vector<size_t> next(t, 0);
+    // Index i to thread i % t's next tile, or to the next thread's with tiles left.
+    for (size_t i = 0; i < n; ++i)
+        for (size_t k = 0; k < t; ++k) {
+            const size_t o = (i + k) % t;
+            if (next[o] < own[o].size()) {
+                order[i] = own[o][next[o]++];
+                break;
+            }
+        }
+    return order;
+}
+
 void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool readBounds,
                                bool writeBounds) {
     // Rasterize tile by tile: each tile replays the chunks in order and each chunk's commands
@@ -661,7 +682,16 @@ void Renderer::rasterizeChunks(Batch& b, uint32_t n, DrawStats& stats, bool read
     ThreadPool& pool = pool_ ? *pool_ : ThreadPool::shared();
     Framebuffer& fb = *b.frag.framebuffer;
     const bool clearFirst = fb.clearPending();
-    pool.parallelFor(tiles, [&](uint32_t t) {
+    if (tileOrderX_ != tilesX || tileOrderY_ != layout.tilesY() ||
+        tileOrderThreads_ != pool.threads()) {
+        tileOrder_ = tileOrder(tilesX, layout.tilesY(), pool.threads());
+        tileOrderX_ = tilesX;
+        tileOrderY_ = layout.tilesY();
+        tileOrderThreads_ = pool.threads();
+    }
+    const uint32_t* const order = tileOrder_.data();
+    pool.parallelFor(tiles, [&](uint32_t index) {
+        const uint32_t t = order[index];
         const int tx = int(t % uint32_t(tilesX)), ty = int(t / uint32_t(tilesX));
         const PixelRect rect = layout.tileRect(tx, ty);
         bool any = false;

@@ -44,6 +44,20 @@ struct DrawStats {
     uint64_t hiddenInTile = 0;
 };
 
+/// The order in which a draw hands the tiles of a tilesX x tilesY grid (row-major tile
+/// numbers) to `threads` threads. ThreadPool gives index i first to thread i % threads, so
+/// thread o's indices are given the tiles of the tile rows r with r % threads == o, row by
+/// row (the rows Renderer::resolveClears gives it), and once those run out the next
+/// thread's: each thread owns whole rows of tiles, contiguous in memory. Dealt in row-major
+/// order, neighbouring tiles of a row went to different threads, and each core's hardware
+/// prefetcher, streaming a tile's 256-byte pieces of rows, pulled in lines of the neighbour's
+/// tile, which the other core then had to take back: on the 2-vCPU development machine
+/// (cores ~200 ns apart, 2026-12-25) the 1080p bunny's colour and depth clears cost 3 and 6
+/// times as much on two threads as on one, and its black frame took 7.51 ms on two threads
+/// against 8.37 on one (5.69 ms in this order). A permutation of the tiles for any thread
+/// count; the images do not depend on it.
+std::vector<uint32_t> tileOrder(int tilesX, int tilesY, int threads);
+
 class Renderer {
 public:
   /// Assembled primitives set up before the bins are rasterized and the batch memory reused.
@@ -187,6 +201,9 @@ private:
     /// Per tile, during one draw: the largest depth key the tile held at the end of its last
     /// visit, or NoDepthBound (coarse depth rejection, pipeline.cpp).
     std::vector<uint32_t> tileDepthBound_;
+    /// tileOrder for the grid and thread count it was made for (rasterizeChunks).
+    std::vector<uint32_t> tileOrder_;
+    int tileOrderX_ = 0, tileOrderY_ = 0, tileOrderThreads_ = 0;
 };
 
 }  // namespace sgl

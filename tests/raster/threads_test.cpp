@@ -6,6 +6,7 @@
 // borders, and primitives larger than many tiles.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <memory>
@@ -101,6 +102,53 @@ TEST(Threads, ImagesAreIdenticalForEveryThreadCount) {
         EXPECT_EQ(r.stats.fragments, ref.stats.fragments) << threads << " threads";
         EXPECT_EQ(r.stats.primitives, ref.stats.primitives);
     }
+}
+
+// A draw hands out its tiles in tileOrder: every tile once, for any grid and thread count;
+// thread o's indices (o, o + threads, ...) get the tiles of the rows r with r % threads == o
+// while it has any left, in row-major order. The 1080p grid (30 x 17) is
+// uneven over 2, 4 and 8 threads; 1 x 1 and a grid with fewer rows than threads are edges.
+TEST(Threads, TileOrderGivesEachThreadWholeRowsOfTiles) {
+    struct Grid {
+        int x, y;
+    };
+    for (const Grid g : {Grid{30, 17}, Grid{1, 1}, Grid{6, 2}, Grid{5, 7}, Grid{16, 16}})
+        for (int threads : {1, 2, 3, 4, 8}) {
+            SCOPED_TRACE(::testing::Message()
+                         << g.x << " x " << g.y << " tiles, " << threads << " threads");
+            const std::vector<uint32_t> order = tileOrder(g.x, g.y, threads);
+            const size_t n = size_t(g.x) * size_t(g.y);
+            ASSERT_EQ(order.size(), n);
+            std::vector<int> seen(n, 0);
+            for (uint32_t t : order) {
+                ASSERT_LT(t, n);
+                ++seen[t];
+            }
+            EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), std::ptrdiff_t(n));
+            if (threads == 1) {
+                for (size_t i = 0; i < n; ++i) EXPECT_EQ(order[i], i);  // row-major
+                continue;
+            }
+            // Index i's tile is a tile of thread i % threads while that thread has any left,
+            // and each thread's tiles are handed out in row-major order.
+            std::vector<size_t> own(size_t(threads), 0), given(size_t(threads), 0);
+            for (int ty = 0; ty < g.y; ++ty) own[size_t(ty % threads)] += size_t(g.x);
+            std::vector<uint32_t> last(size_t(threads), 0);
+            std::vector<bool> started(size_t(threads), false);
+            for (size_t i = 0; i < n; ++i) {
+                const size_t o = i % size_t(threads);
+                const size_t owner = size_t(order[i] / uint32_t(g.x)) % size_t(threads);
+                if (owner != o) {
+                    EXPECT_EQ(given[o], own[o]) << "index " << i;
+                }
+                if (started[owner]) {
+                    EXPECT_GT(order[i], last[owner]) << "index " << i;
+                }
+                started[owner] = true;
+                last[owner] = order[i];
+                ++given[owner];
+            }
+        }
 }
 
 // Each thread owns the indices i with i % threads == its number and takes the others' when
