@@ -65,13 +65,21 @@ constexpr uint32_t ShadeChunk = 2048;
 /// How many slots ahead of the one being shaded its output is requested for writing.
 constexpr uint32_t ShadeAhead = 8;
 
+/// Whether any of the `copies` mark arrays of `stride` bytes at `used` marks `slot`.
+inline bool markedIn(const uint8_t* used, size_t stride, int copies, uint32_t slot) {
+    uint8_t m = 0;
+    for (int k = 0; k < copies; ++k) m |= used[size_t(k) * stride + slot];
+    return m != 0;
+}
+
 /// Shades slots [0, count) from vertex indices index(slot) on the pool's threads; with `used`,
-/// only the slots marked there (the others are left invalid and unwritten). Each slot is
-/// written by one thread only, so the result does not depend on the thread count.
+/// only the slots marked in one of its `copies` arrays of `markStride` bytes (the others are left
+/// invalid and unwritten). Each slot is written by one thread only, so the result does not
+/// depend on the thread count.
 template <typename IndexOf>
 uint32_t shadeSlots(const Program& program, const VertexAttribs& in, uint32_t count,
                     int varyingCount, ShadedVertices& out, ThreadPool& pool, IndexOf index,
-                    const uint8_t* used = nullptr) {
+                    const uint8_t* used = nullptr, size_t markStride = 0, int copies = 0) {
     std::atomic<uint32_t> bad{0};
     const uint32_t chunks = (count + ShadeChunk - 1) / ShadeChunk;
     pool.parallelFor(chunks, [&](uint32_t c) {
@@ -106,7 +114,7 @@ uint32_t shadeSlots(const Program& program, const VertexAttribs& in, uint32_t co
                 prefetchForWrite(next);
                 prefetchForWrite(next + stride - 1);
             }
-            if (used && !used[slot]) {
+            if (used && !markedIn(used, markStride, copies, slot)) {
                 valid[slot] = 0;
                 continue;
             }
@@ -152,23 +160,27 @@ uint32_t indexAt(const void* p, size_t i) {
 constexpr uint32_t ElementChunk = 1 << 14;
 
 /// The dense numbering, in parallel: slots[i] = index - lo (OutOfRangeSlot past the arrays),
-/// and used[slot] = 1 for every slot some element names. Two threads may mark the same slot;
-/// they store the same value. The mark is stored whether or not the slot holds one already:
-/// a mesh names each vertex about six times, so a test first is a branch taken at random
-/// about one time in six. Without it the bunny's 1080p black frame took 8.95 -> 8.51 ms on
-/// one thread and 4.71 -> 4.52 ms on two (medians of 7 and 5 interleaved runs, 2026-12-25,
-/// Zen 5): the lines both threads would mark (the few vertices of two chunks) are not worth
-/// keeping clean.
+/// and a mark at every slot some element names, in the marks of the thread that runs the
+/// element's chunk (`marks`, `stride` bytes per thread of the pool, zeroed). Marks shared by
+/// the threads cost more than they saved wherever a mesh's elements name vertices all over
+/// it: two cores storing into the same lines take them from each other. On the 2-vCPU Zen 5
+/// of 2026-12-25 (cores ~200 ns apart) the bunny's shared marks cost its 1080p black frame
+/// 0.36 ms of 5.66 on two threads (against no marks at all). (Earlier the same day, on a Zen
+/// 5 with cores nearer each other, shared marks had cost nothing.) The mark is stored whether
+/// or not the slot holds one already: a mesh names each vertex about six times, so a test
+/// first is a branch taken at random about one time in six (without it the bunny's black frame
+/// took 8.95 -> 8.51 ms on one thread, 7 interleaved runs, 2026-12-25).
 template <typename T>
 void markDense(const void* indices, size_t first, uint32_t count, uint32_t vertexCount, uint32_t lo,
-               std::vector<uint32_t>& slots, std::vector<uint8_t>& used, ThreadPool& pool) {
+               std::vector<uint32_t>& slots, uint8_t* marksOfThreads, size_t stride,
+               ThreadPool& pool) {
     pool.parallelFor((count + ElementChunk - 1) / ElementChunk, [&](uint32_t c) {
         // In locals: the byte stores below may alias anything, so values read through the
         // captured references would be read again for every element (20 instructions an
         // element where 8 do).
         const uint8_t* const in = static_cast<const uint8_t*>(indices) + first * sizeof(T);
         uint32_t* const out = slots.data();
-        uint8_t* const marks = used.data();
+        uint8_t* const marks = marksOfThreads + size_t(ThreadPool::currentThread()) * stride;
         const uint32_t n = vertexCount, base = lo;
         const uint32_t end = std::min(count, (c + 1) * ElementChunk);
         for (uint32_t i = c * ElementChunk; i < end; ++i) {
@@ -179,7 +191,7 @@ void markDense(const void* indices, size_t first, uint32_t count, uint32_t verte
             }
             const uint32_t slot = index - base;
             out[i] = slot;
-            std::atomic_ref<uint8_t>(marks[slot]).store(1, std::memory_order_relaxed);
+            marks[slot] = 1;
         }
     });
 }
@@ -211,8 +223,13 @@ uint32_t shadeStream(const Program& program, const VertexAttribs& in, const void
     const uint8_t* used = nullptr;
     if (uint64_t(hi) - lo + 1 <= limit) {
         n = vertexCount ? hi - lo + 1 : 0;
-        out.used.assign(n, 0);
-        markDense<T>(indices, first, count, vertexCount, lo, slots, out.used, pool);
+        // A multiple of 128 bytes per thread: no line (nor prefetched pair) holds two
+        // threads' marks.
+        out.usedStride = (size_t(n) + 127) & ~size_t(127);
+        out.usedCopies = pool.threads();
+        out.used.assign(out.usedStride * size_t(out.usedCopies), 0);
+        markDense<T>(indices, first, count, vertexCount, lo, slots, out.used.data(), out.usedStride,
+                     pool);
         used = out.used.data();
     } else {
         out.vertexOfSlot.clear();
@@ -236,7 +253,8 @@ uint32_t shadeStream(const Program& program, const VertexAttribs& in, const void
     out.valid.resize(n);
     const std::vector<uint32_t>& vertexOfSlot = out.vertexOfSlot;
     auto indexOf = [&](uint32_t slot) { return used ? lo + slot : vertexOfSlot[slot]; };
-    const uint32_t bad = shadeSlots(program, in, n, varyingCount, out, pool, indexOf, used);
+    const uint32_t bad = shadeSlots(program, in, n, varyingCount, out, pool, indexOf, used,
+                                    out.usedStride, out.usedCopies);
     if (hasEdgeFlags(in)) {
         out.edge.resize(n);
         for (uint32_t s = 0; s < n; ++s) out.edge[s] = edgeFlagOf(in, indexOf(s));

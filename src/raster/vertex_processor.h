@@ -25,7 +25,12 @@ struct ShadedVertices {
     std::vector<uint8_t> edge;
     /// Working memory of shadeIndexStream, kept between draws so that a large draw does
     /// not allocate (and page-fault) its tables again every frame.
-    std::vector<uint8_t> used;           ///< dense numbering: slot named by some element
+    /// Dense numbering: per thread of the pool (ThreadPool::currentThread), usedStride bytes
+    /// from usedStride * thread, 1 at the slots that thread's elements named; a slot is used
+    /// when any thread's mark is set.
+    std::vector<uint8_t> used;
+    size_t usedStride = 0;
+    int usedCopies = 0;
     std::vector<uint32_t> vertexOfSlot;  ///< hash-map numbering: the vertex of each slot
 
     const float* at(uint32_t slot) const { return data.data() + size_t(slot) * size_t(stride); }

@@ -49,7 +49,23 @@ ThreadPool::~ThreadPool() {
     for (std::thread& t : workers_) t.join();
 }
 
+namespace {
+thread_local int currentSelf = 0;  // ThreadPool::currentThread
+/// Sets currentSelf for a scope and restores the one it replaced (a job may call another
+/// pool's parallelFor).
+struct SelfScope {
+    int saved;
+    explicit SelfScope(int self) : saved(currentSelf) { currentSelf = self; }
+    ~SelfScope() { currentSelf = saved; }
+    SelfScope(const SelfScope&) = delete;
+    SelfScope& operator=(const SelfScope&) = delete;
+};
+}  // namespace
+
+int ThreadPool::currentThread() { return currentSelf; }
+
 void ThreadPool::runJob(int self) {
+    const SelfScope scope(self);
     // Index i belongs to thread i % threads: a thread first runs its own indices in order,
     // then takes what is left of the others' (tiles differ a lot in cost). Each thread's
     // cursor counts the indices of that thread handed out, so each index runs once.
@@ -96,6 +112,7 @@ void ThreadPool::parallelFor(uint32_t n, const std::function<void(uint32_t)>& fn
     if (n == 0) return;
     std::unique_lock<std::mutex> busy(busy_, std::try_to_lock);
     if (workers_.empty() || n == 1 || !busy.owns_lock()) {
+        const SelfScope scope(0);
         for (uint32_t i = 0; i < n; ++i) fn(i);
         return;
     }

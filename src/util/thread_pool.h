@@ -45,6 +45,11 @@ class ThreadPool {
     /// from several threads at once: a call that finds the pool busy runs its range alone.
     void parallelFor(uint32_t n, const std::function<void(uint32_t)>& fn);
 
+    /// Inside a job of parallelFor: the number of the thread running it, in [0, threads()) of
+    /// the pool that runs the job (0 the caller, also when the range runs on the caller
+    /// alone), so a job may keep per-thread data that no other thread writes. Outside a job, 0.
+    static int currentThread();
+
     /// The process-wide pool: SOFTGL_THREADS threads when that environment variable holds a
     /// positive number, else std::thread::hardware_concurrency() (at least 1).
     static ThreadPool& shared();

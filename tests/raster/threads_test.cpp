@@ -10,6 +10,7 @@
 #include <atomic>
 #include <chrono>
 #include <memory>
+#include <mutex>
 #include <random>
 #include <thread>
 #include <vector>
@@ -153,6 +154,53 @@ TEST(Threads, TileOrderGivesEachThreadWholeRowsOfTiles) {
 
 // Each thread owns the indices i with i % threads == its number and takes the others' when
 // done: every index still runs once, for ranges shorter than the pool and ragged ones too.
+// ThreadPool::currentThread: inside a job, a number in [0, threads) that no other thread
+// running the job at the same time has (each index marks its number busy while it runs, with
+// a pause so that the threads overlap); 0 outside a job, on a pool of one, and for a range
+// run on the caller alone; a job calling another pool sees that pool's numbers, then its own
+// again.
+TEST(Threads, CurrentThreadIsUniqueAmongTheJobsThreads) {
+    EXPECT_EQ(ThreadPool::currentThread(), 0);
+    for (int threads : {1, 2, 5}) {
+        ThreadPool pool(threads);
+        std::vector<std::atomic<int>> busy(static_cast<size_t>(threads));
+        std::atomic<int> clashes{0}, outOfRange{0};
+        std::vector<int> seen(static_cast<size_t>(threads), 0);
+        std::mutex m;
+        pool.parallelFor(400, [&](uint32_t) {
+            const int self = ThreadPool::currentThread();
+            if (self < 0 || self >= threads) {
+                outOfRange.fetch_add(1);
+                return;
+            }
+            if (busy[size_t(self)].exchange(1) != 0) clashes.fetch_add(1);
+            std::this_thread::sleep_for(std::chrono::microseconds(20));
+            busy[size_t(self)].store(0);
+            std::lock_guard<std::mutex> lock(m);
+            ++seen[size_t(self)];
+        });
+        EXPECT_EQ(outOfRange.load(), 0) << threads << " threads";
+        EXPECT_EQ(clashes.load(), 0) << threads << " threads";
+        EXPECT_GT(seen[0], 0) << "the caller runs indices too";
+        EXPECT_EQ(ThreadPool::currentThread(), 0);
+    }
+    // Inner pools of one thread (the caller alone) and of two (busy when two of the outer
+    // pool's threads call it at once: the caller alone again).
+    ThreadPool outer(3), inner1(1), inner2(2);
+    std::atomic<int> wrong{0};
+    outer.parallelFor(60, [&](uint32_t i) {
+        const int self = ThreadPool::currentThread();
+        ThreadPool& inner = i % 2 ? inner1 : inner2;
+        inner.parallelFor(4, [&](uint32_t) {
+            const int t = ThreadPool::currentThread();
+            if (t < 0 || t >= inner.threads()) wrong.fetch_add(1);
+            std::this_thread::sleep_for(std::chrono::microseconds(20));
+        });
+        if (ThreadPool::currentThread() != self) wrong.fetch_add(1);
+    });
+    EXPECT_EQ(wrong.load(), 0);
+}
+
 TEST(Threads, ParallelForRunsEachIndexOnce) {
     for (int threads : {1, 2, 5}) {
         ThreadPool pool(threads);
