@@ -279,9 +279,15 @@ Result<DrawStats> Renderer::drawPrimitives(Framebuffer& fb, const PipelineState&
                     for (int j = 0; j < NV; ++j)
                         if (ahead.v[j] < slots) __builtin_prefetch(&post_[ahead.v[j]]);
                 }
-                const TriangleSetup* out = k.triangles.data() + records;
-                for (size_t o = 0; o < sizeof(TriangleSetup); o += CacheLine)
-                    prefetchForWrite(out, WriteAhead * sizeof(TriangleSetup) + o);
+                if constexpr (NV == 2) {  // a line's record (setupLine writes it in place)
+                    const LineSetup* out = k.lines.data() + k.lines.size();
+                    for (size_t o = 0; o < sizeof(LineSetup); o += CacheLine)
+                        prefetchForWrite(out, WriteAhead * sizeof(LineSetup) + o);
+                } else {
+                    const TriangleSetup* out = k.triangles.data() + records;
+                    for (size_t o = 0; o < sizeof(TriangleSetup); o += CacheLine)
+                        prefetchForWrite(out, WriteAhead * sizeof(TriangleSetup) + o);
+                }
             };
             // Triangles i .. i + 3 through the batch set-up when all four are in range and
             // unclipped (vertex outcodes 0), which is emitUnclippedFill's work for each;
