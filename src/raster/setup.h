@@ -207,6 +207,13 @@ inline CeilDivSteps lineRows(const LineSetup& l, int64_t i) {
     return CeilDivSteps(num - (int64_t(l.rowsPerColumn) * Half + Half) * den, S * den,
                         S * l.dn * sgn);
 }
+/// lineRows(l, i), from the term setupLine kept when i is the segment's first column l.iLo (a
+/// segment that starts in the rectangle being drawn needs no division).
+inline CeilDivSteps lineRowsFrom(const LineSetup& l, int64_t i) {
+    if (i != l.iLo) return lineRows(l, i);
+    const int64_t den = l.dm > 0 ? l.dm : -int64_t(l.dm), sgn = l.dm > 0 ? 1 : -1;
+    return CeilDivSteps(int64_t(l.rowQ), l.rowR, SubPixelScale * den, SubPixelScale * l.dn * sgn);
+}
 
 }  // namespace setup_detail
 

@@ -20,7 +20,7 @@ namespace {
 constexpr int64_t S = SubPixelScale;
 constexpr int64_t Half = SubPixelScale / 2;
 
-using setup_detail::CeilDivSteps, setup_detail::floorDivS, setup_detail::lineRows;
+using setup_detail::CeilDivSteps, setup_detail::floorDivS, setup_detail::lineRowsFrom;
 
 // Fills quad.varyings from per-vertex weights: `persp` are perspective-correct weights
 // (sum 1), `linear` screen-space barycentrics; n is 2 for lines, 3 for triangles.
@@ -168,9 +168,8 @@ int wireLine(const FragmentContext& ctx, const LineSetup& l, const PixelRect& re
     const int64_t rMinLo = xMajor ? r.y0 : r.x0, rMinHi = xMajor ? r.y1 : r.x1;
     const int64_t iLo = std::max<int64_t>(l.iLo, rMajLo), iHi = std::min<int64_t>(l.iHi, rMajHi);
     if (iLo > iHi || rMinLo > rMinHi) return 0;
-    const int64_t m0 = l.m0, dm = l.dm, den = dm > 0 ? dm : -dm, sgn = dm > 0 ? 1 : -1;
-    CeilDivSteps lo = iLo == l.iLo ? CeilDivSteps(int64_t(l.rowQ), l.rowR, S * den, S * l.dn * sgn)
-                                   : lineRows(l, iLo);
+    const int64_t m0 = l.m0, dm = l.dm;
+    CeilDivSteps lo = lineRowsFrom(l, iLo);
     const double zStart = l.z[0], dz = l.z[1] - l.z[0], offset = l.depthOffset, d = double(dm);
     // Pixel (i, j) is at i * major + j * minor in each buffer (elements of depth, bytes of
     // colour).
@@ -254,19 +253,18 @@ int rasterizeLineGeneral(const FragmentContext& ctx, const LineSetup& l, const P
     // Minor coordinate of the segment at centre c = i S + Half: N = n0 + (c - m0) dn / dm,
     // kept as the exact fraction num / den (den = |dm|); the rows j whose centre j S + Half
     // lies in [N - wi S/2, N + wi S/2) run from ceil((num - (wi S/2 + Half) den) / (S den)) to
-    // ceil((num + (wi S/2 - Half) den) / (S den)) - 1. Each step in i adds S dn sgn to num,
-    // at most S den in magnitude (|dn| <= |dm| on the major axis). setupLine keeps the first
-    // sequence's term at l.iLo, so a segment that starts in this rectangle needs no division.
+    // ceil((num + (wi S/2 - Half) den) / (S den)) - 1, which is the first plus wi - 1: the two
+    // numerators differ by wi S den, a whole multiple of the divisor. Each step in i adds
+    // S dn sgn to num, at most S den in magnitude (|dn| <= |dm| on the major axis)
+    // (setup_detail::lineRows).
     const int wi = l.rowsPerColumn;
-    const int64_t den = dm > 0 ? dm : -dm, sgn = dm > 0 ? 1 : -1;
-    CeilDivSteps lo = iLo == l.iLo ? CeilDivSteps(int64_t(l.rowQ), l.rowR, S * den, S * l.dn * sgn)
-                                   : lineRows(l, iLo);
+    CeilDivSteps lo = lineRowsFrom(l, iLo);
     // A DirectColor program with replace-only fragment operations: the one fragment alone.
     const bool direct = ctx.directFast;
     if (direct && ctx.directColor.count == 0 && wi == 1) {
         // A width-1 line of a constant colour on replace-only fragment operations (a
-        // wireframe), with one row per column: for width 1 the rows [lo.q, hi.q - 1] below are
-        // the one row lo.q, the only centre in a window [N - S/2, N + S/2) of height S. The
+        // wireframe), with one row per column: for width 1 the rows [lo.q, lo.q + wi - 1] below
+        // are the one row lo.q, the only centre in a window [N - S/2, N + S/2) of height S. The
         // start pixel needs no case either: a start (m0, n0) in the diamond of pixel (pm, pn)
         // has |m0 - cm| + |n0 - cn| < S/2 about its centre, so at that column's centre cm the
         // segment's N = n0 + (cm - m0) dn / dm (|dn| <= |dm|) is within S/2 of cn, inside row
@@ -281,11 +279,8 @@ int rasterizeLineGeneral(const FragmentContext& ctx, const LineSetup& l, const P
     }
     int written = 0;
     FragmentQuad quad;
-    const int64_t halfW = int64_t(wi) * Half;
-    const int64_t num0 = int64_t(l.n0) * den + (iLo * S + Half - m0) * l.dn * sgn;
-    CeilDivSteps hi(num0 + (halfW - Half) * den, S * den, S * l.dn * sgn);
-    for (int64_t i = iLo; i <= iHi; ++i, lo.next(), hi.next()) {
-        int64_t jLo = lo.q, jHi = hi.q - 1;
+    for (int64_t i = iLo; i <= iHi; ++i, lo.next()) {
+        int64_t jLo = lo.q, jHi = lo.q + wi - 1;
         if (l.startInDiamond && i == l.startMaj && wi == 1)
             jLo = jHi = l.startMin;  // the start pixel
         for (int64_t j = std::max<int64_t>(jLo, rMinLo); j <= std::min<int64_t>(jHi, rMinHi); ++j) {

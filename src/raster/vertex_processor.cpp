@@ -224,9 +224,10 @@ uint32_t shadeStream(const Program& program, const VertexAttribs& in, const void
     if (uint64_t(hi) - lo + 1 <= limit) {
         n = vertexCount ? hi - lo + 1 : 0;
         // A multiple of 128 bytes per thread: no line (nor prefetched pair) holds two
-        // threads' marks.
+        // threads' marks. A draw of one chunk is marked on the caller alone (thread 0), so a
+        // small draw zeroes and reads one copy, not one per thread of the pool.
         out.usedStride = (size_t(n) + 127) & ~size_t(127);
-        out.usedCopies = pool.threads();
+        out.usedCopies = count <= ElementChunk ? 1 : pool.threads();
         out.used.assign(out.usedStride * size_t(out.usedCopies), 0);
         markDense<T>(indices, first, count, vertexCount, lo, slots, out.used.data(), out.usedStride,
                      pool);
