@@ -632,11 +632,11 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
         alignas(32) int32_t edge[3][64];
         // Edge k at each lane's pixel relative to the pair's first: a S dx + b S dy.
         const I8 laneE0 = I8::splat(int32_t(t.a[0] * S)) * laneDx +
-                       I8::splat(int32_t(t.b[0] * S)) * laneDy,
+                          I8::splat(int32_t(t.b[0] * S)) * laneDy,
                  laneE1 = I8::splat(int32_t(t.a[1] * S)) * laneDx +
-                       I8::splat(int32_t(t.b[1] * S)) * laneDy,
+                          I8::splat(int32_t(t.b[1] * S)) * laneDy,
                  laneE2 = I8::splat(int32_t(t.a[2] * S)) * laneDx +
-                       I8::splat(int32_t(t.b[2] * S)) * laneDy;
+                          I8::splat(int32_t(t.b[2] * S)) * laneDy;
         // E + bias >= 0  <=>  E > -1 - bias; a quad pair to the right adds 4 a S, a quad row up
         // 2 b S.
         const I8 thr0 = I8::splat(-1 - t.bias[0]), thr1 = I8::splat(-1 - t.bias[1]),
@@ -654,7 +654,8 @@ SGL_SIMD_INLINE int rasterizeTriangleCase(const FragmentContext& ctx, const Tria
                 const int x0 = std::max(r.x0 - bqx, 0), x1 = std::min(r.x1 - bqx, 7);
                 const int y0 = std::max(r.y0 - bqy, 0), y1 = std::min(r.y1 - bqy, 7);
                 const int64_t (&o)[3] = blockOrigin[by][bx];
-                I8 row0 = I8::splat(int32_t(o[0])) + laneE0, row1 = I8::splat(int32_t(o[1])) + laneE1,
+                I8 row0 = I8::splat(int32_t(o[0])) + laneE0,
+                   row1 = I8::splat(int32_t(o[1])) + laneE1,
                    row2 = I8::splat(int32_t(o[2])) + laneE2;
                 const int rows = (y1 >> 1) + 1;
                 const bool twoPairs = x1 >= 4;
